@@ -1,0 +1,19 @@
+# Every external dependency is found here, once, from Debian 12's packages
+# (see cmake/setup-debian.sh for the package names).
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_program(SLAMM_SPIRV_VAL spirv-val REQUIRED)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+if(SLAMM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+
+# OpenCV's CMake config exposes include dirs and plain library names, not one imported target.
+add_library(slamm_opencv INTERFACE)
+target_include_directories(slamm_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(slamm_opencv INTERFACE ${OpenCV_LIBS})

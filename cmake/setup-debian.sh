@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package slamm needs to build, run and test, plus the npm glTF
+# validator used by the export tests. Idempotent and non-interactive: safe to run on every CI
+# start. Later capabilities add their packages to the lists below, never a second script.
+set -euo pipefail
+
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO=sudo
+else
+  SUDO=
+fi
+export DEBIAN_FRONTEND=noninteractive
+
+# Build toolchain.
+build=(build-essential cmake ninja-build pkg-config git clang-format)
+# Vulkan: loader, headers, lavapipe (software ICD), validation layers, shader tools.
+vulkan=(libvulkan-dev vulkan-tools mesa-vulkan-drivers vulkan-validationlayers
+        glslang-tools glslang-dev spirv-tools)
+# Libraries of the chosen stack.
+libs=(libopencv-dev libopencv-contrib-dev libeigen3-dev libglm-dev libcli11-dev
+      libspdlog-dev libfmt-dev nlohmann-json3-dev libtinygltf-dev
+      libgtest-dev libgmock-dev libbenchmark-dev)
+# Node.js for the Khronos glTF validator (npm package gltf-validator).
+node=()
+command -v node >/dev/null 2>&1 || node+=(nodejs)
+command -v npm >/dev/null 2>&1 || node+=(npm)
+
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${build[@]}" "${vulkan[@]}" "${libs[@]}" "${node[@]}"
+
+# The validator lives in the repository's tools/node_modules (not global) so that tests find it
+# at a fixed path and a second run is a no-op.
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+if [ ! -f "$here/tools/node_modules/gltf-validator/package.json" ]; then
+  (cd "$here/tools" && npm install --no-audit --no-fund --loglevel=error)
+fi
+echo "slamm: set-up complete"

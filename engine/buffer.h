@@ -1,0 +1,57 @@
+// A VkBuffer with its own memory, created by intent:
+//   DeviceLocal - where kernels read and write; fastest for the GPU, maybe not host-visible.
+//   Upload      - host-visible and persistently mapped; the host writes, the GPU reads/copies.
+//   Readback    - host-visible (cached where possible) and mapped; the GPU writes, the host reads.
+// Every buffer also has a device address (when the device supports it), which is how kernels
+// reach buffers larger than maxStorageBufferRange (128 MiB on lavapipe).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "engine/device_handle.h"
+
+namespace slamm::engine {
+
+class Context;
+
+enum class MemoryIntent { DeviceLocal, Upload, Readback };
+
+class Buffer {
+ public:
+  Buffer(Context& context, VkDeviceSize size, MemoryIntent intent, std::string name);
+
+  VkBuffer handle() const noexcept { return buffer_.get(); }
+  VkDeviceSize size() const noexcept { return size_; }
+  MemoryIntent intent() const noexcept { return intent_; }
+  const std::string& name() const noexcept { return name_; }
+  // 0 when the device has no bufferDeviceAddress.
+  VkDeviceAddress device_address() const noexcept { return address_; }
+
+  // Host access for Upload and Readback buffers (throws for DeviceLocal ones). Readback views
+  // are made coherent with the GPU's writes first (the stream's wait has completed them).
+  std::span<std::byte> mapped();
+  template <class T>
+  std::span<T> mapped_as() {
+    auto bytes = mapped();
+    return {reinterpret_cast<T*>(bytes.data()), bytes.size() / sizeof(T)};
+  }
+  // Makes host writes visible to the device on non-coherent memory (a no-op on coherent).
+  void flush();
+
+ private:
+  Context* context_ = nullptr;
+  MemoryHandle memory_;  // declared before buffer_: the buffer is destroyed first
+  BufferHandle buffer_;
+  VkDeviceSize size_ = 0;
+  VkDeviceAddress address_ = 0;
+  MemoryIntent intent_ = MemoryIntent::DeviceLocal;
+  bool coherent_ = true;
+  void* mapped_ = nullptr;
+  std::string name_;
+};
+
+}  // namespace slamm::engine

@@ -1,0 +1,29 @@
+// slamm: the command-line entry point. Every failure ends here as one line on stderr and a
+// non-zero exit status; libraries throw, they never exit.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "host/app/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"slamm: simultaneous localization, mapping and manipulation on Vulkan compute"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Log engine details to stderr");
+  app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn); });
+  slamm::app::add_devices_command(app);
+  slamm::app::add_preprocess_command(app);
+  slamm::app::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slamm: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,22 @@
+// Reading and writing the PNGs of RGB-D data sets, with errors that name the file.
+#pragma once
+
+#include <opencv2/core/mat.hpp>
+
+#include <cstdint>
+#include <filesystem>
+
+#include "host/core/image.h"
+
+namespace slamm::io {
+
+// 16-bit single-channel depth PNG. Throws InputError when missing, unreadable, or not 16-bit.
+Image<std::uint16_t> read_depth_png(const std::filesystem::path& path);
+// 8-bit colour (or gray) PNG/JPEG as RGBA8. Throws InputError when missing or unreadable.
+Image<std::uint32_t> read_colour_image(const std::filesystem::path& path);
+
+// Writes an image through a temporary file in the same folder and renames it into place, so
+// an interrupted run never leaves a partial file under the final name. Throws InputError.
+void write_image_atomic(const std::filesystem::path& path, const cv::Mat& image);
+
+}  // namespace slamm::io

@@ -1,0 +1,21 @@
+#version 460
+// Vertex map: V(u,v) = d * K^-1 (u, v, 1) in the camera frame; w = 1 marks a valid vertex,
+// an invalid depth gives (0,0,0,0).
+#extension GL_GOOGLE_include_directive : require
+#include "preprocess_common.glsl"
+
+layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
+layout(std430, binding = 1) writeonly buffer Vertex { vec4 vertex[]; };
+
+void main() {
+  ivec2 pixel;
+  uint i;
+  if (!slamm_pixel(pixel, i)) return;
+  const float d = depth[i];
+  if (d <= 0.0) {
+    vertex[i] = vec4(0.0);
+    return;
+  }
+  const vec4 k = p.intrinsics;
+  vertex[i] = vec4((float(pixel.x) - k.z) / k.x * d, (float(pixel.y) - k.w) / k.y * d, d, 1.0);
+}
