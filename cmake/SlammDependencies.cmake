@@ -3,6 +3,9 @@
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_program(SLAMM_SPIRV_VAL spirv-val REQUIRED)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+# libpng directly for reading data sets: its simplified API reports errors as text instead of
+# printing them to stderr (as OpenCV's decoder lets it), so a corrupt PNG is one clean error.
+find_package(PNG 1.6 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)

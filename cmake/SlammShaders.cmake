@@ -15,9 +15,15 @@ function(slamm_add_shaders)
   file(MAKE_DIRECTORY ${out_dir})
   set(generated_sources "")
   set(declarations "")
+  set(pointers "")
   foreach(src IN LISTS ARG_SOURCES)
     get_filename_component(abs ${src} ABSOLUTE BASE_DIR ${ARG_ROOT})
     file(RELATIVE_PATH rel ${ARG_ROOT} ${abs})
+    # See shaders/include/slamm_workgroup.glsl: glslang folds gl_WorkGroupSize to its default.
+    file(STRINGS ${abs} uses_builtin_size REGEX "gl_WorkGroupSize")
+    if(uses_builtin_size)
+      message(FATAL_ERROR "${abs}: uses gl_WorkGroupSize; use kLocalX/Y/Z from slamm_workgroup.glsl")
+    endif()
     string(REGEX REPLACE "\\.comp$" "" stem ${rel})
     string(REPLACE "/" "_" symbol ${stem})
     set(spv ${out_dir}/${symbol}.spv)
@@ -40,6 +46,7 @@ function(slamm_add_shaders)
       VERBATIM)
     list(APPEND generated_sources ${cpp})
     string(APPEND declarations "extern const engine::SpirvCode ${symbol};  // ${rel}\n")
+    string(APPEND pointers "    &${symbol},\n")
   endforeach()
 
   set(registry ${out_dir}/registry.h)
@@ -49,7 +56,11 @@ function(slamm_add_shaders)
 #include \"engine/spirv.h\"
 
 namespace slamm::shaders {
-${declarations}}  // namespace slamm::shaders
+${declarations}
+// Every shader above, for checks that must cover them all (e.g. the shared-layout test).
+inline const engine::SpirvCode* const kAll[] = {
+${pointers}};
+}  // namespace slamm::shaders
 ")
   add_library(${ARG_TARGET} STATIC ${generated_sources} ${registry})
   target_include_directories(${ARG_TARGET} PUBLIC ${CMAKE_CURRENT_BINARY_DIR})

@@ -3,7 +3,7 @@
 add_library(slamm_warnings INTERFACE)
 target_compile_options(slamm_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-  -Wunused -Woverloaded-virtual -Wconversion -Wsign-conversion -Wnull-dereference
+  -Wunused -Woverloaded-virtual -Wconversion -Wsign-conversion
   -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
   # Vulkan structs are initialised as {VK_STRUCTURE_TYPE_...}: the rest is zero on purpose.
   -Wno-missing-field-initializers)

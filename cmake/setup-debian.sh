@@ -17,7 +17,7 @@ build=(build-essential cmake ninja-build pkg-config git clang-format)
 vulkan=(libvulkan-dev vulkan-tools mesa-vulkan-drivers vulkan-validationlayers
         glslang-tools glslang-dev spirv-tools)
 # Libraries of the chosen stack.
-libs=(libopencv-dev libopencv-contrib-dev libeigen3-dev libglm-dev libcli11-dev
+libs=(libopencv-dev libopencv-contrib-dev libpng-dev libeigen3-dev libglm-dev libcli11-dev
       libspdlog-dev libfmt-dev nlohmann-json3-dev libtinygltf-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
 # Node.js for the Khronos glTF validator (npm package gltf-validator).

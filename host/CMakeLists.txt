@@ -4,6 +4,7 @@ add_library(slamm_host STATIC
   io/atomic_file.cpp
   io/frame_folder.cpp
   io/image_io.cpp
+  io/png_reader.cpp
   io/preview_images.cpp
   slam/preprocess_kernels.cpp
   slam/preprocess_params.cpp
@@ -14,6 +15,7 @@ add_library(slamm_host STATIC
 target_include_directories(slamm_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_host
   PUBLIC slamm_engine slamm_shaders slamm_gpu_structs slamm_opencv glm::glm fmt::fmt
+  PRIVATE PNG::PNG
   PRIVATE spdlog::spdlog slamm_warnings)
 
 add_subdirectory(app)

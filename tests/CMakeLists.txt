@@ -1,1 +1,45 @@
+# slamm's tests. Labels: unit (no device), gpu (runs kernels on the Vulkan device; lavapipe
+# here), e2e (the slamm program as a user runs it), slow (minutes, or gigabytes of memory).
+# Every test runs with SLAMM_VALIDATION=require: the Khronos validation layer must be loaded
+# and any error it reports fails the test.
+include(GoogleTest)
 
+add_library(slamm_test_support STATIC
+  support/cli.cpp
+  support/data.cpp
+  support/gpu_test.cpp
+  support/random.cpp
+  support/temp_dir.cpp)
+target_include_directories(slamm_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(slamm_test_support PUBLIC
+  SLAMM_SHARED_DATA_DIR="${SLAMM_SHARED_DATA_DIR}"
+  SLAMM_BINARY="$<TARGET_FILE:slamm>")
+target_link_libraries(slamm_test_support PUBLIC slamm_host GTest::gtest GTest::gtest_main PRIVATE slamm_warnings)
+add_dependencies(slamm_test_support slamm)
+
+set(SLAMM_TEST_ENV "SLAMM_VALIDATION=require")
+
+# labels: one label, or several joined by "," (e.g. "gpu,slow"). Single-label programs are
+# split into one CTest test per GoogleTest case; gtest_discover_tests cannot pass a list-valued
+# LABELS through, so multi-label programs run as one CTest test each.
+function(slamm_test name labels)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE slamm_test_support nlohmann_json::nlohmann_json slamm_warnings)
+  if(labels MATCHES ",")
+    string(REPLACE "," ";" label_list "${labels}")
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${label_list}" ENVIRONMENT "${SLAMM_TEST_ENV}")
+  else()
+    gtest_discover_tests(${name}
+      DISCOVERY_MODE PRE_TEST
+      PROPERTIES LABELS "${labels}" ENVIRONMENT "${SLAMM_TEST_ENV}")
+  endif()
+endfunction()
+
+slamm_test(test_engine_unit "unit" engine/test_device_choice.cpp)
+slamm_test(test_shared_layout "unit" engine/test_shared_layout.cpp)
+slamm_test(test_io "unit" host/test_io.cpp)
+slamm_test(test_engine_gpu "gpu" engine/test_engine_gpu.cpp)
+slamm_test(test_large_buffer "gpu,slow" engine/test_large_buffer.cpp)
+slamm_test(test_preprocess_gpu "gpu" host/test_preprocess_gpu.cpp)
+slamm_test(test_cli "e2e" e2e/test_cli.cpp)

@@ -8,47 +8,26 @@
 #include <system_error>
 
 #include "host/core/input_error.h"
+#include "host/io/png_reader.h"
 
 namespace slamm::io {
-namespace {
-
-std::string describe_type(const cv::Mat& m) {
-  const int depth = m.depth();
-  const char* bits = depth == CV_8U ? "8-bit" : depth == CV_16U ? "16-bit" : depth == CV_32F ? "float" : "other";
-  return fmt::format("{} {}-channel", bits, m.channels());
-}
-
-cv::Mat read_any(const std::filesystem::path& path, int flags) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "file not found");
-  cv::Mat image;
-  try {
-    image = cv::imread(path.string(), flags);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, fmt::format("unreadable image ({})", e.msg));
-  }
-  if (image.empty()) throw InputError(path, "unreadable or corrupt image");
-  return image;
-}
-
-}  // namespace
 
 Image<std::uint16_t> read_depth_png(const std::filesystem::path& path) {
-  const cv::Mat m = read_any(path, cv::IMREAD_UNCHANGED);
-  if (m.type() != CV_16UC1) {
-    throw InputError(path, fmt::format("depth must be a 16-bit single-channel image, got {}",
-                                       describe_type(m)));
-  }
-  Image<std::uint16_t> out(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y) {
-    const auto* row = m.ptr<std::uint16_t>(y);
-    std::copy(row, row + m.cols, out.pixels.begin() + static_cast<std::ptrdiff_t>(out.index(0, y)));
-  }
-  return out;
+  return read_png_gray16(path);
 }
 
 Image<std::uint32_t> read_colour_image(const std::filesystem::path& path) {
-  const cv::Mat m = read_any(path, cv::IMREAD_COLOR);  // always 8-bit BGR
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "file not found");
+  if (has_png_signature(path) || path.extension() == ".png") return read_png_rgba8(path);
+  // JPEG and the other formats OpenCV decodes.
+  cv::Mat m;
+  try {
+    m = cv::imread(path.string(), cv::IMREAD_COLOR);  // always 8-bit BGR
+  } catch (const cv::Exception& e) {
+    throw InputError(path, fmt::format("unreadable image ({})", e.msg));
+  }
+  if (m.empty()) throw InputError(path, "unreadable or corrupt image");
   Image<std::uint32_t> out(m.cols, m.rows);
   for (int y = 0; y < m.rows; ++y) {
     const auto* row = m.ptr<cv::Vec3b>(y);

@@ -10,9 +10,10 @@
 
 namespace slamm::io {
 
-// 16-bit single-channel depth PNG. Throws InputError when missing, unreadable, or not 16-bit.
+// 16-bit single-channel depth PNG, values unchanged. Throws InputError when missing,
+// unreadable, or not 16-bit single-channel.
 Image<std::uint16_t> read_depth_png(const std::filesystem::path& path);
-// 8-bit colour (or gray) PNG/JPEG as RGBA8. Throws InputError when missing or unreadable.
+// Colour (or gray) PNG or JPEG as RGBA8. Throws InputError when missing or unreadable.
 Image<std::uint32_t> read_colour_image(const std::filesystem::path& path);
 
 // Writes an image through a temporary file in the same folder and renames it into place, so

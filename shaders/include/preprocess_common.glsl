@@ -4,7 +4,7 @@
 
 #include "preprocess_push.h"
 
-layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z_id = 2) in;
+#include "slamm_workgroup.glsl"
 
 layout(push_constant) uniform PushBlock {
   PreprocessPush p;

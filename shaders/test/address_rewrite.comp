@@ -7,7 +7,7 @@
 #include "engine_test_push.h"
 #include "slamm_index.glsl"
 
-layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z_id = 2) in;
+#include "slamm_workgroup.glsl"
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Words { uint w[]; };
 layout(push_constant) uniform PushBlock { AddressPush p; };
 

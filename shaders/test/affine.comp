@@ -5,7 +5,7 @@
 #include "engine_test_push.h"
 #include "slamm_index.glsl"
 
-layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z_id = 2) in;
+#include "slamm_workgroup.glsl"
 layout(constant_id = 3) const float kOffset = 0.0;
 layout(push_constant) uniform PushBlock { AffinePush p; };
 layout(std430, binding = 0) readonly buffer In { float src[]; };

@@ -1,6 +1,7 @@
 #version 460
 // Engine self-test for storage images: dst = 2 * src, texel by texel (R32F).
-layout(local_size_x_id = 0, local_size_y_id = 1, local_size_z_id = 2) in;
+#extension GL_GOOGLE_include_directive : require
+#include "slamm_workgroup.glsl"
 layout(binding = 0, r32f) uniform readonly image2D src;
 layout(binding = 1, r32f) uniform writeonly image2D dst;
 

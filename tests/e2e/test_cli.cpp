@@ -1,0 +1,169 @@
+// The `slamm` program end to end: what a user runs and sees, including every bad input the
+// foundation handles (one line on stderr naming the file, non-zero exit, never a crash).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/cli.h"
+#include "tests/support/data.h"
+#include "tests/support/temp_dir.h"
+
+namespace slamm {
+namespace {
+
+using test::run_slamm;
+using test::TempDir;
+
+// A one-line error that names `needle`, with a non-zero exit.
+void expect_one_line_error(const test::CliResult& r, const std::string& needle) {
+  EXPECT_NE(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.status, -1) << "crashed: " << r.err;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("slamm: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
+}
+
+// A tiny valid frame-folder data set that each bad-input test then breaks in one way.
+struct TinyDataSet {
+  TempDir dir;
+  TinyDataSet() {
+    dir.write("camera-intrinsics.txt", "50 0 16 0 50 12 0 0 1\n");
+    cv::imwrite(depth().string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(1200)));
+    cv::imwrite(colour().string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(40, 80, 120)));
+  }
+  std::filesystem::path depth() const { return dir.path() / "frame-000000.depth.png"; }
+  std::filesystem::path colour() const { return dir.path() / "frame-000000.color.png"; }
+  std::string args(const std::filesystem::path& out) const {
+    return "preprocess --dataset '" + dir.path().string() + "' --out '" + out.string() + "'";
+  }
+};
+
+TEST(Cli, DevicesListsLavapipeWithItsLimits) {
+  const auto r = run_slamm("devices");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << r.out;
+  for (const char* field : {"api version", "maxStorageBufferRange", "max workgroup count", "max workgroup size",
+                            "subgroup size", "memory heap 0"}) {
+    EXPECT_NE(r.out.find(field), std::string::npos) << field;
+  }
+}
+
+TEST(Cli, NoVulkanDriverSaysHowToInstallOne) {
+  const auto r = run_slamm("devices", "VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json");
+  expect_one_line_error(r, "mesa-vulkan-drivers");
+}
+
+TEST(Cli, UnknownDeviceSelectorListsTheDevices) {
+  TinyDataSet data;
+  const TempDir out;
+  const auto r = run_slamm(data.args(out.path()), "SLAMM_DEVICE=no-such-gpu");
+  expect_one_line_error(r, "SLAMM_DEVICE=no-such-gpu");
+  EXPECT_NE(r.err.find("llvmpipe"), std::string::npos) << r.err;
+}
+
+TEST(Cli, PreprocessWritesPreviewsOfEveryLevel) {
+  TinyDataSet data;
+  const TempDir out;
+  const auto r = run_slamm(data.args(out.path()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  for (int level = 0; level < 3; ++level) {
+    for (const char* what : {"depth", "normal", "intensity"}) {
+      const auto png = out.path() / ("000000_" + std::string(what) + "_L" + std::to_string(level) + ".png");
+      const cv::Mat image = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+      ASSERT_FALSE(image.empty()) << png;
+      EXPECT_EQ(image.cols, 32 >> level) << png;
+    }
+  }
+  for (const auto& e : std::filesystem::directory_iterator(out.path())) {
+    EXPECT_EQ(e.path().string().find("partial"), std::string::npos) << "left behind: " << e.path();
+  }
+}
+
+TEST(Cli, PreprocessOnTheRealDataSet) {
+  SLAMM_REQUIRE_REDKITCHEN(dir);
+  const TempDir out;
+  const auto r = run_slamm("preprocess --dataset '" + dir.string() + "' --out '" + out.path().string() + "' --first 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("frame 000160 level 0: 640x480"), std::string::npos) << r.out;
+  const cv::Mat normals = cv::imread((out.path() / "000160_normal_L0.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(normals.cols, 640);
+  // Most of a kitchen counter seen by a Kinect has normals (non-black pixels).
+  EXPECT_GT(cv::countNonZero(normals), 640 * 480 * 7 / 10);
+}
+
+TEST(Cli, MissingIntrinsicsIsNamed) {
+  TinyDataSet data;
+  std::filesystem::remove(data.dir.path() / "camera-intrinsics.txt");
+  const TempDir out;
+  expect_one_line_error(run_slamm(data.args(out.path())), "camera-intrinsics.txt: file not found");
+}
+
+TEST(Cli, CorruptPngIsNamed) {
+  TinyDataSet data;
+  data.dir.write("frame-000000.color.png", "\x89PNG\r\n\x1a\ngarbage");
+  const TempDir out;
+  expect_one_line_error(run_slamm(data.args(out.path())), "frame-000000.color.png: unreadable or corrupt image");
+}
+
+TEST(Cli, EightBitDepthIsNamed) {
+  TinyDataSet data;
+  cv::imwrite(data.depth().string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(9)));
+  const TempDir out;
+  expect_one_line_error(run_slamm(data.args(out.path())), "frame-000000.depth.png: depth must be a 16-bit");
+}
+
+TEST(Cli, WrongSizedColourIsNamed) {
+  TinyDataSet data;
+  cv::imwrite(data.colour().string(), cv::Mat(20, 32, CV_8UC3));
+  const TempDir out;
+  expect_one_line_error(run_slamm(data.args(out.path())), "frame-000000.color.png: image is 32x20");
+}
+
+TEST(Cli, DepthAllZeroIsNamed) {
+  TinyDataSet data;
+  cv::imwrite(data.depth().string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(0)));
+  const TempDir out;
+  expect_one_line_error(run_slamm(data.args(out.path())), "depth is all zero");
+}
+
+TEST(Cli, EmptyFolderIsNamed) {
+  const TempDir empty, out;
+  expect_one_line_error(run_slamm("preprocess --dataset '" + empty.path().string() + "' --out '" +
+                                  out.path().string() + "'"),
+                        "no frame-NNNNNN.depth.png");
+}
+
+TEST(Cli, BenchReportsEveryOperator) {
+  const TempDir out;
+  const auto json_path = out.path() / "bench.json";
+  const auto r = run_slamm("bench --runs 20 --warmup 1 --json '" + json_path.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(json_path);
+  const auto report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["runs"], 20);
+  EXPECT_EQ(report["width"], 640);
+  for (const char* op : {"depth_to_metres", "bilateral", "intensity", "pyramid_down", "vertex_map", "normal_map",
+                         "preprocess_total"}) {
+    ASSERT_TRUE(report["operators"].contains(op)) << op;
+    const auto& s = report["operators"][op];
+    EXPECT_EQ(s["count"], 20) << op;
+    EXPECT_GT(s["median_ms"].get<double>(), 0.0) << op;
+    EXPECT_LE(s["min_ms"].get<double>(), s["median_ms"].get<double>()) << op;
+    EXPECT_LE(s["median_ms"].get<double>(), s["max_ms"].get<double>()) << op;
+    EXPECT_NE(r.out.find(op), std::string::npos) << "printed table lacks " << op;
+  }
+}
+
+TEST(Cli, BenchRefusesTooFewRuns) {
+  const auto r = run_slamm("bench --runs 5");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.status, -1);
+}
+
+}  // namespace
+}  // namespace slamm

@@ -1,0 +1,42 @@
+// The fixture of every GPU test: one engine::Context per test program (created on first use,
+// with validation as SLAMM_VALIDATION says; CTest sets it to "require"), and a check after
+// each test that the Khronos validation layer reported nothing.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+
+namespace slamm::test {
+
+engine::Context& shared_context();
+
+class GpuTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  engine::Context& context() { return shared_context(); }
+
+ private:
+  std::size_t errors_before_ = 0;
+};
+
+// A bit pattern no kernel writes (a NaN with a recognisable payload): filled into outputs
+// before a dispatch so that any element the kernel forgot to write is caught.
+inline constexpr std::uint32_t kPoison = 0x7fbadbadu;
+
+// Counts the 32-bit words of `words` equal to kPoison.
+std::size_t count_poison(std::span<const std::uint32_t> words);
+
+template <class T>
+std::size_t count_poison_in(const std::vector<T>& values) {
+  static_assert(sizeof(T) % 4 == 0);
+  return count_poison({reinterpret_cast<const std::uint32_t*>(values.data()), values.size() * sizeof(T) / 4});
+}
+
+}  // namespace slamm::test

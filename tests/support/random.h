@@ -1,0 +1,23 @@
+// Fresh random test inputs. Each test gets a new seed (from std::random_device) that is
+// printed with any failure, and SLAMM_TEST_SEED=<n> replays one.
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "host/core/image.h"
+
+namespace slamm::test {
+
+// A new seed, recorded in the test's output (and in the XML report) for replay.
+std::uint32_t fresh_seed();
+
+// Raw uint16 depth of a random piecewise-planar scene in millimetres: Voronoi cells, each a
+// random slanted plane 0.4-5 m away, with 2 mm noise, 4 % holes and a few out-of-range values.
+Image<std::uint16_t> random_depth_mm(std::mt19937& rng, int width, int height);
+// Metric depth of the same kind (after depth_to_metres with the default parameters).
+Image<float> random_depth_m(std::mt19937& rng, int width, int height);
+// Uniform random RGBA8.
+Image<std::uint32_t> random_rgba(std::mt19937& rng, int width, int height);
+
+}  // namespace slamm::test
