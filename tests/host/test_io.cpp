@@ -107,7 +107,8 @@ TEST(ImageIo, PngDecodingIsBitExactAgainstOpenCv) {
     for (int x = 0; x < cv_depth.cols; ++x) {
       depth_diff += depth.at(x, y) != cv_depth.at<std::uint16_t>(y, x);
       const cv::Vec3b bgr = cv_colour.at<cv::Vec3b>(y, x);
-      const std::uint32_t expected = bgr[2] | (bgr[1] << 8) | (bgr[0] << 16) | 0xff000000u;
+      const std::uint32_t expected = std::uint32_t{bgr[2]} | (std::uint32_t{bgr[1]} << 8) |
+                                     (std::uint32_t{bgr[0]} << 16) | 0xff000000u;
       colour_diff += colour.at(x, y) != expected;
     }
   }
