@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "host/core/input_error.h"
+#include "host/io/atomic_file.h"
 #include "host/io/png_reader.h"
 
 namespace slamm::io {
@@ -41,22 +42,15 @@ Image<std::uint32_t> read_colour_image(const std::filesystem::path& path) {
 }
 
 void write_image_atomic(const std::filesystem::path& path, const cv::Mat& image) {
-  // Keep the extension last so OpenCV picks the right encoder for the temporary file.
-  auto temporary = path;
-  temporary.replace_filename(fmt::format(".{}.partial{}", path.stem().string(), path.extension().string()));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(temporary.string(), image);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, fmt::format("cannot write image ({})", e.msg));
-  }
-  if (!ok) throw InputError(path, "cannot write image");
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw InputError(path, "cannot move the written image into place");
-  }
+  write_atomic(path, [&](const std::filesystem::path& temporary) {
+    bool ok = false;
+    try {
+      ok = cv::imwrite(temporary.string(), image);
+    } catch (const cv::Exception& e) {
+      throw InputError(path, fmt::format("cannot write image ({})", e.msg));
+    }
+    if (!ok) throw InputError(path, "cannot write image");
+  });
 }
 
 }  // namespace slamm::io

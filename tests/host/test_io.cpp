@@ -138,7 +138,18 @@ TEST(AtomicFile, LeavesNoPartialFile) {
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(text, "{}\n");
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "report.json.partial"));
+  const auto entries = std::distance(std::filesystem::directory_iterator(dir.path()), {});
+  EXPECT_EQ(entries, 1) << "only the final file remains";
+  // A writer that fails half-way leaves neither the temporary nor a final file.
+  const auto broken = dir.path() / "broken.json";
+  EXPECT_THROW(io::write_atomic(broken,
+                                [](const std::filesystem::path& tmp) {
+                                  std::ofstream(tmp) << "{\"half\":";
+                                  throw std::runtime_error("encoder failed");
+                                }),
+               std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(broken));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1);
   expect_input_error([&] { io::write_text_atomic(dir.path() / "no" / "such" / "dir.json", "x"); },
                      dir.path() / "no" / "such" / "dir.json", "cannot open");
 }
