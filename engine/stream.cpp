@@ -105,20 +105,12 @@ Groups Stream::grid_2d(const Kernel& kernel, std::uint32_t width, std::uint32_t 
   return {ceil_div(width, local[0]), ceil_div(height, local[1]), 1};
 }
 
-void Stream::dispatch(const Kernel& kernel, std::initializer_list<Arg> args, const void* push,
-                      std::size_t push_size, Groups groups) {
-  require_recording("dispatch");
+void Stream::bind(const Kernel& kernel, std::initializer_list<Arg> args, const void* push,
+                  std::size_t push_size) {
   check_args(context_, kernel, args);
   if (push_size != kernel.push_constant_size()) {
     throw Error(fmt::format("kernel {}: push constants of {} bytes given, {} declared",
                             kernel.name(), push_size, kernel.push_constant_size()));
-  }
-  const auto& limit = context_.info().max_workgroup_count;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (groups[i] == 0 || groups[i] > limit[i]) {
-      throw UnsupportedError(fmt::format("kernel {}: {} workgroups in dimension {} (limit {})",
-                                         kernel.name(), groups[i], i, limit[i]));
-    }
   }
   std::vector<VkDescriptorBufferInfo> buffer_infos(args.size());
   std::vector<VkDescriptorImageInfo> image_infos(args.size());
@@ -151,7 +143,31 @@ void Stream::dispatch(const Kernel& kernel, std::initializer_list<Arg> args, con
     vkCmdPushConstants(cmd_, kernel.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                        static_cast<std::uint32_t>(push_size), push);
   }
+}
+
+void Stream::dispatch(const Kernel& kernel, std::initializer_list<Arg> args, const void* push,
+                      std::size_t push_size, Groups groups) {
+  require_recording("dispatch");
+  const auto& limit = context_.info().max_workgroup_count;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (groups[i] == 0 || groups[i] > limit[i]) {
+      throw UnsupportedError(fmt::format("kernel {}: {} workgroups in dimension {} (limit {})",
+                                         kernel.name(), groups[i], i, limit[i]));
+    }
+  }
+  bind(kernel, args, push, push_size);
   vkCmdDispatch(cmd_, groups[0], groups[1], groups[2]);
+}
+
+void Stream::dispatch_indirect(const Kernel& kernel, std::initializer_list<Arg> args, const void* push,
+                               std::size_t push_size, const Buffer& groups, VkDeviceSize offset) {
+  require_recording("dispatch");
+  if (offset % 4 != 0 || offset + 12 > groups.size()) {
+    throw Error(fmt::format("kernel {}: indirect arguments at {} in '{}' are out of range or unaligned",
+                            kernel.name(), offset, groups.name()));
+  }
+  bind(kernel, args, push, push_size);
+  vkCmdDispatchIndirect(cmd_, groups.handle(), offset);
 }
 
 void Stream::copy(const Buffer& src, const Buffer& dst, VkDeviceSize size, VkDeviceSize src_offset,
@@ -210,8 +226,9 @@ void Stream::barrier() {
   b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
   b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
                     VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT |
-                    VK_ACCESS_UNIFORM_READ_BIT;
-  vkCmdPipelineBarrier(cmd_, kWorkStages, kWorkStages, 0, 1, &b, 0, nullptr, 0, nullptr);
+                    VK_ACCESS_UNIFORM_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
+  vkCmdPipelineBarrier(cmd_, kWorkStages, kWorkStages | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT, 0, 1, &b,
+                       0, nullptr, 0, nullptr);
 }
 
 void Stream::begin_timing(std::string name) {

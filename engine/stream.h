@@ -70,6 +70,16 @@ class Stream {
     dispatch(kernel, args, &push, sizeof(Push), grid_2d(kernel, width, height));
   }
 
+  // Workgroup counts read on the GPU from `args` at `offset` (three uint32: x, y, z), written
+  // by an earlier kernel (e.g. the number of bricks culling kept). Needs a barrier between.
+  template <class Push>
+  void dispatch_indirect(const Kernel& kernel, std::initializer_list<Arg> args, const Push& push,
+                         const Buffer& groups, VkDeviceSize offset) {
+    dispatch_indirect(kernel, args, &push, sizeof(Push), groups, offset);
+  }
+  void dispatch_indirect(const Kernel& kernel, std::initializer_list<Arg> args, const void* push,
+                         std::size_t push_size, const Buffer& groups, VkDeviceSize offset);
+
   void copy(const Buffer& src, const Buffer& dst, VkDeviceSize size = VK_WHOLE_SIZE,
             VkDeviceSize src_offset = 0, VkDeviceSize dst_offset = 0);
   void copy(const Buffer& src, const Image& dst);
@@ -110,6 +120,8 @@ class Stream {
 
  private:
   Groups grid_2d(const Kernel& kernel, std::uint32_t width, std::uint32_t height) const;
+  // Validates the arguments and binds pipeline, descriptors and push constants.
+  void bind(const Kernel& kernel, std::initializer_list<Arg> args, const void* push, std::size_t push_size);
   void require_recording(const char* what) const;
 
   Context& context_;

@@ -11,6 +11,10 @@ slamm_add_shaders(
     preprocess/vertex_map.comp
     preprocess/normal_map.comp
     preprocess/intensity.comp
+    fusion/depth_tiles.comp
+    fusion/cull_bricks.comp
+    fusion/brick_dispatch.comp
+    fusion/integrate.comp
     test/affine.comp
     test/address_rewrite.comp
     test/image_scale.comp)

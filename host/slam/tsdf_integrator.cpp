@@ -1,0 +1,53 @@
+#include "host/slam/tsdf_integrator.h"
+
+#include "slamm_shaders/registry.h"
+
+namespace slamm {
+namespace {
+
+using engine::BindingType;
+
+constexpr auto kBuffer = BindingType::StorageBuffer;
+
+std::uint64_t tile_count(const Intrinsics& k) {
+  const auto tx = static_cast<std::uint64_t>((k.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
+  const auto ty = static_cast<std::uint64_t>((k.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
+  return tx * ty;
+}
+
+}  // namespace
+
+TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
+    : intrinsics_(intrinsics),
+      tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
+      cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
+      brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
+      integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer},
+                           sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
+      tile_buffer_(context, tile_count(intrinsics) * 8, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
+
+void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
+                            const engine::Buffer& rgba, const engine::Buffer* mask,
+                            const Pose& world_from_camera, ViewRange range) const {
+  auto push = make_view_push(volume, intrinsics_, world_from_camera, range);
+  push.flags = mask ? 1u : 0u;
+  const auto& list = volume.brick_list();
+  s.time("integrate_cull", [&] {
+    const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
+    const auto tiles_y = static_cast<std::uint32_t>((intrinsics_.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
+    s.dispatch_2d(tiles_, {depth, tile_buffer_}, push, tiles_x, tiles_y);
+    s.fill(list, 0u, 0, 16);
+    s.barrier();
+    s.dispatch(cull_, {tile_buffer_, list}, push, engine::groups_for_count(volume.bricks(), 64));
+    s.barrier();
+    s.dispatch(brick_dispatch_, {list}, nullptr, 0, engine::Groups{1, 1, 1});
+    s.barrier();
+  });
+  s.time("integrate", [&] {
+    // Without a mask any buffer may stand in for it: the shader does not read it (flags bit 0).
+    s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list}, push, list, 4);
+    s.barrier();
+  });
+}
+
+}  // namespace slamm

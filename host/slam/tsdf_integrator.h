@@ -1,0 +1,37 @@
+// F: fuses one RGB-D frame into a TsdfVolume on the GPU (shaders/fusion/*.comp): depth tiles,
+// brick culling, indirect dispatch over the kept bricks. Depth is the unfiltered metric depth
+// (Preprocessor::raw_metres()); colour RGBA8; an optional mask (one uint per pixel, non-zero =
+// may contribute) restricts fusion to an object's pixels.
+#pragma once
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+#include "engine/kernel.h"
+#include "engine/stream.h"
+#include "host/core/intrinsics.h"
+#include "host/core/pose.h"
+#include "host/slam/tsdf_view.h"
+#include "host/slam/tsdf_volume.h"
+
+namespace slamm {
+
+class TsdfIntegrator {
+ public:
+  // Sized for images of the given intrinsics.
+  TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics);
+
+  // Records fusion into `volume` (timing scopes "integrate_cull" and "integrate").
+  void record(engine::Stream& stream, const TsdfVolume& volume, const engine::Buffer& depth,
+              const engine::Buffer& rgba, const engine::Buffer* mask, const Pose& world_from_camera,
+              ViewRange range = {}) const;
+
+ private:
+  Intrinsics intrinsics_;
+  engine::Kernel tiles_;
+  engine::Kernel cull_;
+  engine::Kernel brick_dispatch_;
+  engine::Kernel integrate_;
+  engine::Buffer tile_buffer_;
+};
+
+}  // namespace slamm

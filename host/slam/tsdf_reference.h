@@ -1,0 +1,23 @@
+// CPU references of the TSDF shaders, written to the same definitions (shaders/fusion,
+// shaders/raycast) and the same storage precision (half-float tsdf and weight, 8-bit colour).
+#pragma once
+
+#include <cstdint>
+
+#include "host/core/image.h"
+#include "host/core/intrinsics.h"
+#include "host/core/pose.h"
+#include "host/core/tsdf_grid.h"
+
+namespace slamm::reference {
+
+struct FusionSettings {
+  float max_weight = 100.0f;
+};
+
+// F over every voxel (no culling: the reference shows what culling must not change).
+void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<std::uint32_t>& rgba,
+               const Image<std::uint32_t>* mask, const Intrinsics& k, const Pose& world_from_camera,
+               const FusionSettings& settings = {});
+
+}  // namespace slamm::reference

@@ -1,0 +1,60 @@
+// A TSDF volume on the device: n^3 voxels of 8 bytes (see shaders/include/tsdf_voxel.glsl for
+// the layout), placed in the world by a pose and a side length, plus the brick list that
+// fusion's culling fills. The same class serves the scene S_0 and every object S_i.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+#include "engine/stream.h"
+#include "host/core/pose.h"
+#include "host/core/tsdf_grid.h"
+
+namespace slamm {
+
+struct TsdfVolumeConfig {
+  int resolution = 256;                    // n voxels per side: a multiple of 8
+  double side = 2.0;                       // metres
+  Pose world_from_volume = Pose::Identity();  // the volume's corner (voxel 0's outer corner)
+  double truncation_voxels = 5.0;          // mu in voxels (DESIGN: 4-6)
+  float max_weight = 100.0f;               // W_max
+};
+
+// Throws std::invalid_argument naming the bad field.
+void validate(const TsdfVolumeConfig& config);
+
+class TsdfVolume {
+ public:
+  // Throws UnsupportedError when the volume does not fit the device.
+  TsdfVolume(engine::Context& context, const TsdfVolumeConfig& config);
+
+  const TsdfVolumeConfig& config() const noexcept { return config_; }
+  int resolution() const noexcept { return config_.resolution; }
+  double voxel_size() const noexcept { return config_.side / config_.resolution; }
+  double truncation() const noexcept { return config_.truncation_voxels * voxel_size(); }
+  std::uint32_t bricks() const noexcept {
+    const auto b = static_cast<std::uint32_t>(config_.resolution / 8);
+    return b * b * b;
+  }
+  const engine::Buffer& voxels() const noexcept { return voxels_; }
+  const engine::Buffer& brick_list() const noexcept { return brick_list_; }
+
+  // Every voxel back to "never observed".
+  void clear(engine::Stream& stream) const;
+  // Blocking copies for export, tests and tools.
+  TsdfGrid download(engine::Context& context) const;
+  void upload(engine::Context& context, const TsdfGrid& grid) const;
+  // The number of bricks the last fusion kept (blocking; for tests and statistics).
+  std::uint32_t kept_bricks(engine::Context& context) const;
+
+ private:
+  TsdfVolumeConfig config_;
+  engine::Buffer voxels_;
+  engine::Buffer brick_list_;  // [count, gx, gy, gz, brick ids...]
+};
+
+// Brick-major voxel index (mirrors voxel_index() in tsdf_voxel.glsl).
+std::size_t voxel_index(int x, int y, int z, int n);
+
+}  // namespace slamm

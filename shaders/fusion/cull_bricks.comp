@@ -1,0 +1,65 @@
+#version 460
+// Brick culling for fusion: one invocation per 8^3 brick. A brick is kept when it may hold a
+// voxel that the frame updates - inside the view frustum and not entirely behind the
+// truncation band of the depth it projects onto (free space in front is updated, so it is
+// kept). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids.
+#extension GL_GOOGLE_include_directive : require
+#include "slamm_index.glsl"
+#include "tsdf_voxel.glsl"
+
+layout(push_constant) uniform PushBlock { TsdfViewPush p; };
+layout(std430, binding = 0) readonly buffer Tiles { vec2 tiles[]; };
+layout(std430, binding = 1) buffer List { uint list[]; };
+
+// A brick covering more tiles than this is kept without looking at them (it is near the camera).
+const uint kMaxTiles = 256;
+
+bool keep(uvec3 brick) {
+  const float side = float(SLAMM_BRICK) * p.voxel_size;
+  float z_min = 1e30, z_max = -1e30;
+  vec2 lo = vec2(1e30), hi = vec2(-1e30);
+  bool straddles = false;
+  for (int i = 0; i < 8; ++i) {
+    const vec3 corner = (vec3(brick) + vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)) * side;
+    const vec3 c = transform_point(p.camera_from_volume, corner);
+    z_min = min(z_min, c.z);
+    z_max = max(z_max, c.z);
+    if (c.z <= p.near_plane) {
+      straddles = true;
+      continue;
+    }
+    const vec2 uv = vec2(p.intrinsics.x * c.x / c.z + p.intrinsics.z, p.intrinsics.y * c.y / c.z + p.intrinsics.w);
+    lo = min(lo, uv);
+    hi = max(hi, uv);
+  }
+  if (z_max <= p.near_plane || z_min >= p.far_plane + p.truncation) return false;
+  const vec2 size = vec2(p.image_size);
+  if (straddles) {
+    lo = vec2(0.0);
+    hi = size - 1.0;
+  }
+  // One pixel of margin: voxels take the nearest pixel of their projection.
+  lo = max(floor(lo) - 1.0, vec2(0.0));
+  hi = min(ceil(hi) + 1.0, size - 1.0);
+  if (lo.x > hi.x || lo.y > hi.y) return false;
+  const uvec2 tile_lo = uvec2(lo) / SLAMM_DEPTH_TILE, tile_hi = uvec2(hi) / SLAMM_DEPTH_TILE;
+  const uvec2 tile_count = (p.image_size + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE;
+  if ((tile_hi.x - tile_lo.x + 1) * (tile_hi.y - tile_lo.y + 1) > kMaxTiles) return true;
+  for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
+    for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
+      const vec2 range = tiles[ty * tile_count.x + tx];
+      if (range.y > 0.0 && z_min <= range.y + p.truncation) return true;
+    }
+  }
+  return false;
+}
+
+void main() {
+  const uint bricks = p.n / SLAMM_BRICK;
+  const uint id = slamm_linear_index();
+  if (id >= bricks * bricks * bricks) return;
+  const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
+  if (!keep(brick)) return;
+  const uint slot = atomicAdd(list[0], 1u);
+  list[4 + slot] = id;
+}

@@ -1,0 +1,49 @@
+// Push constants of the TSDF shaders (shaders/fusion/*.comp, shaders/raycast/*.comp). Kept
+// within 128 bytes, lavapipe's maxPushConstantsSize.
+#ifndef SLAMM_TSDF_PUSH_H
+#define SLAMM_TSDF_PUSH_H
+
+#include "slamm_shared.h"
+
+SLAMM_GPU_BEGIN
+
+// One volume seen by one camera: what fusion and ray casting both need. The inverse transform
+// is formed in the shader (R^T, -R^T t) rather than pushed, to stay within 128 bytes.
+struct TsdfViewPush {
+  vec4 camera_from_volume[3];  // rows of the 3x4 rigid transform: volume frame (metres) -> camera
+  vec4 intrinsics;             // fx, fy, cx, cy
+  uvec2 image_size;            // width, height
+  uvec2 voxels;                // device address of the voxel buffer (low, high)
+  uint n;                      // voxels per side
+  float voxel_size;            // metres
+  float truncation;            // mu, metres
+  float max_weight;            // W_max (fusion); unused by ray casting
+  float near_plane;            // metres: readings and rays start here
+  float far_plane;             // metres
+  uint reserved;               // keeps the struct a multiple of 16 bytes
+  uint flags;                  // bit 0: a mask image restricts the pixels (fusion)
+};
+SLAMM_CHECK_OFFSET(TsdfViewPush, camera_from_volume, 0);
+SLAMM_CHECK_OFFSET(TsdfViewPush, intrinsics, 48);
+SLAMM_CHECK_OFFSET(TsdfViewPush, image_size, 64);
+SLAMM_CHECK_OFFSET(TsdfViewPush, voxels, 72);
+SLAMM_CHECK_OFFSET(TsdfViewPush, n, 80);
+SLAMM_CHECK_OFFSET(TsdfViewPush, voxel_size, 84);
+SLAMM_CHECK_OFFSET(TsdfViewPush, truncation, 88);
+SLAMM_CHECK_OFFSET(TsdfViewPush, max_weight, 92);
+SLAMM_CHECK_OFFSET(TsdfViewPush, near_plane, 96);
+SLAMM_CHECK_OFFSET(TsdfViewPush, far_plane, 100);
+SLAMM_CHECK_OFFSET(TsdfViewPush, reserved, 104);
+SLAMM_CHECK_OFFSET(TsdfViewPush, flags, 108);
+SLAMM_CHECK_SIZE(TsdfViewPush, 112);
+
+// Bricks of 8^3 voxels: the unit of culling and of memory layout (voxels of one brick are
+// contiguous, so a brick's workgroup touches one 4 KiB block).
+#define SLAMM_BRICK 8
+#define SLAMM_BRICK_VOXELS 512
+// Depth tiles of 16x16 pixels summarise a frame for brick culling.
+#define SLAMM_DEPTH_TILE 16
+
+SLAMM_GPU_END
+
+#endif  // SLAMM_TSDF_PUSH_H

@@ -1,0 +1,152 @@
+// F, TSDF fusion, on the GPU against reference::integrate on random volumes, poses and frames.
+// The reference visits every voxel; the GPU culls bricks first, so equality also shows that
+// culling drops no voxel the frame updates.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/packing.hpp>
+#include <glm/packing.hpp>
+#include <glm/vec4.hpp>
+
+#include "engine/stream.h"
+#include "host/core/gpu_image.h"
+#include "host/slam/tsdf_integrator.h"
+#include "host/slam/tsdf_reference.h"
+#include "host/slam/tsdf_volume.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/random.h"
+
+namespace slamm {
+namespace {
+
+constexpr int kW = 160, kH = 120;
+const Intrinsics kK{150.0f, 150.0f, 79.5f, 59.5f, kW, kH};
+
+Pose random_pose(std::mt19937& rng, double angle, double shift) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  Vector6d twist;
+  for (int i = 0; i < 3; ++i) twist[i] = shift * g(rng);
+  Eigen::Vector3d axis(g(rng), g(rng), g(rng));
+  twist.tail<3>() = axis.normalized() * angle;
+  return exp_se3(twist);
+}
+
+// A random observed state: tsdf in [-1, 1], weights 0..40 (a third unobserved), random colours.
+TsdfGrid random_grid(std::mt19937& rng, int n, double side, const Pose& world_from_volume) {
+  TsdfGrid grid(n, side / n, 5.0 * side / n);
+  grid.world_from_volume = world_from_volume;
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (std::size_t i = 0; i < grid.count(); ++i) {
+    const auto w = static_cast<float>(rng() % 60);
+    grid.weight[i] = w < 20 ? 0.0f : w - 19.0f;
+    grid.tsdf[i] = grid.weight[i] > 0 ? glm::unpackHalf1x16(glm::packHalf1x16(u(rng))) : 1.0f;
+    grid.rgba[i] = grid.weight[i] > 0 ? (static_cast<std::uint32_t>(rng()) & 0x0fffffffu) : 0u;
+  }
+  return grid;
+}
+
+struct GridDiff {
+  std::size_t bad = 0, changed = 0;
+};
+
+GridDiff compare(const TsdfGrid& gpu, const TsdfGrid& cpu, const TsdfGrid& before) {
+  GridDiff d;
+  for (std::size_t i = 0; i < cpu.count(); ++i) {
+    d.changed += cpu.weight[i] != before.weight[i];
+    const glm::vec4 a = glm::unpackUnorm4x8(gpu.rgba[i]), b = glm::unpackUnorm4x8(cpu.rgba[i]);
+    const bool colour_ok = glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec4(1.01f / 255.0f)));
+    const bool ok = gpu.weight[i] == cpu.weight[i] && std::abs(gpu.tsdf[i] - cpu.tsdf[i]) <= 2e-3f && colour_ok;
+    d.bad += !ok;
+  }
+  return d;
+}
+
+class TsdfFusionGpu : public test::GpuTest {
+ protected:
+  std::mt19937 rng{test::fresh_seed()};
+  TsdfIntegrator integrator{context(), kK};
+
+  engine::Buffer device_from(const auto& image, const char* name) {
+    engine::Buffer b(context(), image.size() * sizeof(image.pixels[0]), engine::MemoryIntent::DeviceLocal, name);
+    upload_image(context(), b, image);
+    return b;
+  }
+
+  // Fuses `frames` random frames into a random volume on both sides and compares.
+  void check(int n, const Image<std::uint32_t>* mask) {
+    // A 1.2 m volume about 1.3 m in front of the camera, randomly turned, partly outside the view.
+    const Pose world_from_camera = random_pose(rng, 0.3, 0.05);
+    Pose world_from_volume = world_from_camera * Eigen::Translation3d(-0.5, -0.6, 0.7) * random_pose(rng, 0.4, 0.0);
+    const TsdfGrid before = random_grid(rng, n, 1.2, world_from_volume);
+    TsdfVolumeConfig config{n, 1.2, world_from_volume, 5.0, 100.0f};
+    TsdfVolume volume(context(), config);
+    volume.upload(context(), before);
+    TsdfGrid cpu = before;
+    std::optional<engine::Buffer> mask_buffer;
+    if (mask) mask_buffer.emplace(device_from(*mask, "mask"));
+    for (int frame = 0; frame < 2; ++frame) {
+      const auto depth = test::random_depth_m(rng, kW, kH);
+      const auto rgba = test::random_rgba(rng, kW, kH);
+      const Pose pose = world_from_camera * random_pose(rng, 0.02, 0.02);
+      reference::integrate(cpu, depth, rgba, mask, kK, pose);
+      const auto d = device_from(depth, "depth");
+      const auto c = device_from(rgba, "rgba");
+      engine::Stream s(context());
+      s.begin();
+      integrator.record(s, volume, d, c, mask_buffer ? &*mask_buffer : nullptr, pose);
+      s.submit_and_wait();
+      EXPECT_LT(volume.kept_bricks(context()), volume.bricks()) << "culling kept every brick";
+      EXPECT_GT(volume.kept_bricks(context()), 0u);
+    }
+    const TsdfGrid gpu = volume.download(context());
+    const auto diff = compare(gpu, cpu, before);
+    std::printf("[ fusion   ] n=%d: %zu voxels updated, %zu differ, %u of %u bricks kept\n", n, diff.changed, diff.bad,
+                volume.kept_bricks(context()), volume.bricks());
+    EXPECT_GT(diff.changed, cpu.count() / 50) << "the frames should update a fair share of the volume";
+    // Voxels whose projection lies within float rounding of a pixel boundary may pick the
+    // neighbouring pixel on one side only: at most 0.1 % of the updated voxels.
+    EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
+  }
+};
+
+TEST_F(TsdfFusionGpu, MatchesReferenceOnRandomVolumesAndFrames) { check(64, nullptr); }
+
+TEST_F(TsdfFusionGpu, MaskRestrictsThePixelsThatContribute) {
+  Image<std::uint32_t> mask(kW, kH);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) mask.at(x, y) = (x > kW / 3 && x < 2 * kW / 3 && y > kH / 4) ? 1u : 0u;
+  }
+  check(48, &mask);
+}
+
+TEST_F(TsdfFusionGpu, ClearedVolumeFusedOnceFromAFlatWall) {
+  // A wall at 1 m straight ahead: voxels just in front read ~+1 band, at the wall ~0.
+  TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.64, -0.64, 0.5)), 4.0, 100.0f};
+  TsdfVolume volume(context(), config);
+  const Image<float> depth(kW, kH, 1.0f);
+  const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
+  const auto d = device_from(depth, "depth");
+  const auto c = device_from(rgba, "rgba");
+  engine::Stream s(context());
+  s.begin();
+  volume.clear(s);
+  s.barrier();
+  integrator.record(s, volume, d, c, nullptr, Pose::Identity());
+  s.submit_and_wait();
+  const TsdfGrid grid = volume.download(context());
+  // The voxel column through the image centre: z index k has its centre at 0.5 + (k + 0.5) * 0.02.
+  const double mu = volume.truncation();
+  for (int k = 0; k < 64; ++k) {
+    const double z = 0.5 + (k + 0.5) * volume.voxel_size();
+    const std::size_t i = grid.index(32, 32, k);
+    const double eta = 1.0 - z;
+    if (eta < -mu) {
+      EXPECT_EQ(grid.weight[i], 0.0f) << "behind the band at z=" << z;
+    } else {
+      EXPECT_EQ(grid.weight[i], 1.0f) << z;
+      EXPECT_NEAR(grid.tsdf[i], std::min(1.0, eta / mu), 2e-3) << z;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slamm
