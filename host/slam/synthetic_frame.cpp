@@ -33,7 +33,7 @@ std::optional<float> hit(const Box& b, glm::vec3 dir) {
 
 }  // namespace
 
-SyntheticFrame make_synthetic_frame(std::uint32_t seed, int width, int height) {
+SyntheticFrame make_synthetic_frame(std::uint32_t seed, int width, int height, float dropout) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   SyntheticFrame f;
@@ -70,7 +70,7 @@ SyntheticFrame make_synthetic_frame(std::uint32_t seed, int width, int height) {
         }
       }
       const float z = t + noise(rng);  // dir.z == 1, so t is the depth
-      f.depth.at(x, y) = u(rng) < 0.02f ? 0 : static_cast<std::uint16_t>(std::lround(z * 1000.0f));
+      f.depth.at(x, y) = u(rng) < dropout ? 0 : static_cast<std::uint16_t>(std::lround(z * 1000.0f));
       f.rgba.at(x, y) = colour;
     }
   }

@@ -15,7 +15,7 @@ struct SyntheticFrame {
   Image<std::uint32_t> rgba;
 };
 
-// 640x480 Kinect-like K by default.
-SyntheticFrame make_synthetic_frame(std::uint32_t seed, int width = 640, int height = 480);
+// 640x480 Kinect-like K by default; `dropout` is the share of depth pixels reading 0.
+SyntheticFrame make_synthetic_frame(std::uint32_t seed, int width = 640, int height = 480, float dropout = 0.02f);
 
 }  // namespace slamm

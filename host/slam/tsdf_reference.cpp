@@ -2,6 +2,9 @@
 
 #include <glm/gtc/packing.hpp>
 #include <glm/packing.hpp>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -53,6 +56,135 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<std::uint3
       }
     }
   }
+}
+
+namespace {
+
+struct Sampler {
+  const TsdfGrid& g;
+  float tsdf_at(int x, int y, int z, bool* observed) const {
+    if (x < 0 || y < 0 || z < 0 || x >= g.n || y >= g.n || z >= g.n) {
+      *observed = false;
+      return 1.0f;
+    }
+    const std::size_t i = g.index(x, y, z);
+    if (g.weight[i] <= 0.0f) *observed = false;
+    return g.weight[i] > 0.0f ? g.tsdf[i] : 1.0f;
+  }
+  float nearest(const glm::vec3& pos) const {
+    bool ignored = true;
+    return tsdf_at(static_cast<int>(std::floor(pos.x)), static_cast<int>(std::floor(pos.y)),
+                   static_cast<int>(std::floor(pos.z)), &ignored);
+  }
+  // (value, trusted) as tsdf_trilinear() in tsdf_sample.glsl.
+  std::pair<float, bool> trilinear(const glm::vec3& pos) const {
+    const glm::vec3 q = pos - 0.5f;
+    const glm::ivec3 base(glm::floor(q));
+    const glm::vec3 f = q - glm::vec3(base);
+    float value = 0.0f, total = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+      const glm::ivec3 o(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+      bool observed = true;
+      const float t = tsdf_at(base.x + o.x, base.y + o.y, base.z + o.z, &observed);
+      if (!observed) continue;
+      const glm::vec3 w = glm::mix(1.0f - f, f, glm::vec3(o));
+      value += w.x * w.y * w.z * t;
+      total += w.x * w.y * w.z;
+    }
+    return total >= 0.25f ? std::pair{value / total, true} : std::pair{1.0f, false};
+  }
+  glm::vec3 colour(const glm::vec3& pos) const {
+    const glm::vec3 q = pos - 0.5f;
+    const glm::ivec3 base(glm::floor(q));
+    const glm::vec3 f = q - glm::vec3(base);
+    glm::vec3 sum(0.0f);
+    float total = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+      const glm::ivec3 o(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+      const glm::ivec3 c = glm::clamp(base + o, glm::ivec3(0), glm::ivec3(g.n - 1));
+      const glm::vec4 rgbw = glm::unpackUnorm4x8(g.rgba[g.index(c.x, c.y, c.z)]);
+      if (rgbw.w <= 0.0f) continue;
+      const glm::vec3 w = glm::mix(1.0f - f, f, glm::vec3(o));
+      sum += w.x * w.y * w.z * glm::vec3(rgbw);
+      total += w.x * w.y * w.z;
+    }
+    return total > 0.0f ? sum / total : glm::vec3(0.0f);
+  }
+};
+
+}  // namespace
+
+RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& world_from_camera, float near_plane,
+                      float far_plane) {
+  const int w = k.width, h = k.height;
+  RaycastResult out{Image<float>(w, h), Image<glm::vec4>(w, h, glm::vec4(0.0f)), Image<glm::vec4>(w, h, glm::vec4(0.0f)),
+                    Image<std::uint32_t>(w, h), Image<float>(w, h), Image<float>(w, h)};
+  const Pose volume_from_camera = grid.world_from_volume.inverse() * world_from_camera;
+  const Eigen::Matrix3f r_vc = volume_from_camera.linear().cast<float>();
+  const Eigen::Matrix3f r_cv = r_vc.transpose();
+  const auto voxel = static_cast<float>(grid.voxel_size);
+  const Eigen::Vector3f origin_e = volume_from_camera.translation().cast<float>() / voxel;
+  const glm::vec3 origin(origin_e.x(), origin_e.y(), origin_e.z());
+  const float mu_voxels = static_cast<float>(grid.truncation) / voxel;
+  const Sampler sampler{grid};
+  for (int py = 0; py < h; ++py) {
+    for (int px = 0; px < w; ++px) {
+      const Eigen::Vector3f ray_c((static_cast<float>(px) - k.cx) / k.fx, (static_cast<float>(py) - k.cy) / k.fy, 1.0f);
+      const Eigen::Vector3f dir_e = r_vc * ray_c / voxel;
+      const glm::vec3 dir(dir_e.x(), dir_e.y(), dir_e.z());
+      const glm::vec3 inv = 1.0f / dir;
+      const glm::vec3 a = -origin * inv, b = (glm::vec3(static_cast<float>(grid.n)) - origin) * inv;
+      const glm::vec3 lo = glm::min(a, b), hi = glm::max(a, b);
+      float t = std::max(std::max(std::max(lo.x, lo.y), lo.z), near_plane);
+      const float t_end = std::min(std::min(std::min(hi.x, hi.y), hi.z), far_plane);
+      if (t >= t_end) continue;
+      const float per_voxel = 1.0f / glm::length(dir);
+      float t_prev = t, f_prev = 1.0f, t_hit = -1.0f;
+      bool have_prev = false;
+      while (t < t_end) {
+        const glm::vec3 pos = origin + t * dir;
+        const float coarse = sampler.nearest(pos);
+        if (coarse < 1.0f) {
+          const auto [value, observed] = sampler.trilinear(pos);
+          if (observed) {
+            if (have_prev && f_prev > 0.0f && value < 0.0f) {
+              t_hit = t_prev + (t - t_prev) * f_prev / (f_prev - value);
+              break;
+            }
+            if (value < 0.0f) break;
+            t_prev = t;
+            f_prev = value;
+            have_prev = true;
+          } else {
+            have_prev = false;
+          }
+        } else {
+          have_prev = false;
+        }
+        t += std::max(1.0f, 0.8f * mu_voxels * coarse) * per_voxel;
+      }
+      if (t_hit < 0.0f) continue;
+      const glm::vec3 hit = origin + t_hit * dir;
+      const auto diff = [&](glm::vec3 e) { return sampler.trilinear(hit + e).first - sampler.trilinear(hit - e).first; };
+      const glm::vec3 gradient(diff({1, 0, 0}), diff({0, 1, 0}), diff({0, 0, 1}));
+      const float g = glm::length(gradient);
+      if (g <= 0.0f) continue;
+      const Eigen::Vector3f n_e = r_cv * Eigen::Vector3f(gradient.x / g, gradient.y / g, gradient.z / g);
+      glm::vec3 n_c(n_e.x(), n_e.y(), n_e.z());
+      const glm::vec3 point = glm::vec3(ray_c.x(), ray_c.y(), ray_c.z()) * t_hit;
+      const glm::vec3 to_camera = -glm::normalize(point);
+      if (glm::dot(n_c, to_camera) < 0.0f) n_c = -n_c;
+      const glm::vec3 colour = sampler.colour(hit);
+      out.depth.at(px, py) = t_hit;
+      out.vertex.at(px, py) = glm::vec4(point, 1.0f);
+      out.normal.at(px, py) = glm::vec4(n_c, 1.0f);
+      out.rgba.at(px, py) = glm::packUnorm4x8(glm::vec4(colour, 1.0f));
+      out.intensity.at(px, py) = glm::dot(colour, glm::vec3(0.299f, 0.587f, 0.114f));
+      const float lambert = std::max(glm::dot(n_c, to_camera), 0.0f);
+      out.gray.at(px, py) = 0.1f + 0.75f * lambert + 0.15f * std::pow(lambert, 16.0f);
+    }
+  }
+  return out;
 }
 
 }  // namespace slamm::reference

@@ -2,6 +2,8 @@
 // shaders/raycast) and the same storage precision (half-float tsdf and weight, 8-bit colour).
 #pragma once
 
+#include <glm/vec4.hpp>
+
 #include <cstdint>
 
 #include "host/core/image.h"
@@ -19,5 +21,15 @@ struct FusionSettings {
 void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<std::uint32_t>& rgba,
                const Image<std::uint32_t>* mask, const Intrinsics& k, const Pose& world_from_camera,
                const FusionSettings& settings = {});
+
+// Upsilon: ray casting into a virtual camera, as shaders/raycast/raycast.comp.
+struct RaycastResult {
+  Image<float> depth;
+  Image<glm::vec4> vertex, normal;
+  Image<std::uint32_t> rgba;
+  Image<float> intensity, gray;
+};
+RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& world_from_camera,
+                      float near_plane = 0.1f, float far_plane = 8.0f);
 
 }  // namespace slamm::reference

@@ -36,15 +36,12 @@ vec3 transform_point(const vec4 rows[3], vec3 p) {
 vec3 rotate_vector(const vec4 rows[3], vec3 v) {
   return vec3(dot(rows[0].xyz, v), dot(rows[1].xyz, v), dot(rows[2].xyz, v));
 }
-// The inverse of a rigid transform: x = R^T (y - t).
-vec3 inverse_transform_point(const vec4 rows[3], vec3 p) {
-  const vec3 d = p - vec3(rows[0].w, rows[1].w, rows[2].w);
-  return vec3(rows[0].x, rows[1].x, rows[2].x) * d.x + vec3(rows[0].y, rows[1].y, rows[2].y) * d.y +
-         vec3(rows[0].z, rows[1].z, rows[2].z) * d.z;
-}
+// The inverse of a rigid transform: x = R^T (y - t); R^T v sums the rows weighted by v.
 vec3 inverse_rotate_vector(const vec4 rows[3], vec3 v) {
-  return vec3(rows[0].x, rows[1].x, rows[2].x) * v.x + vec3(rows[0].y, rows[1].y, rows[2].y) * v.y +
-         vec3(rows[0].z, rows[1].z, rows[2].z) * v.z;
+  return rows[0].xyz * v.x + rows[1].xyz * v.y + rows[2].xyz * v.z;
+}
+vec3 inverse_transform_point(const vec4 rows[3], vec3 p) {
+  return inverse_rotate_vector(rows, p - vec3(rows[0].w, rows[1].w, rows[2].w));
 }
 
 #endif

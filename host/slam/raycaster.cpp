@@ -1,0 +1,54 @@
+#include "host/slam/raycaster.h"
+
+#include "host/core/gpu_image.h"
+#include "slamm_shaders/registry.h"
+
+namespace slamm {
+namespace {
+
+std::uint64_t pixels(const Intrinsics& k) {
+  return static_cast<std::uint64_t>(k.width) * static_cast<std::uint64_t>(k.height);
+}
+
+engine::Buffer map(engine::Context& c, const Intrinsics& k, std::uint64_t bytes_per_pixel, const char* name) {
+  return engine::Buffer(c, pixels(k) * bytes_per_pixel, engine::MemoryIntent::DeviceLocal, name);
+}
+
+}  // namespace
+
+RaycastMaps::RaycastMaps(engine::Context& context, const Intrinsics& k)
+    : intrinsics(k),
+      depth(map(context, k, 4, "raycast depth")),
+      vertex(map(context, k, 16, "raycast vertex")),
+      normal(map(context, k, 16, "raycast normal")),
+      rgba(map(context, k, 4, "raycast colour")),
+      intensity(map(context, k, 4, "raycast intensity")),
+      gray(map(context, k, 4, "raycast gray")) {}
+
+RaycastImages read_back(engine::Context& context, const RaycastMaps& maps) {
+  const int w = maps.intrinsics.width, h = maps.intrinsics.height;
+  return {download_image<float>(context, maps.depth, w, h), download_image<glm::vec4>(context, maps.vertex, w, h),
+          download_image<glm::vec4>(context, maps.normal, w, h),
+          download_image<std::uint32_t>(context, maps.rgba, w, h),
+          download_image<float>(context, maps.intensity, w, h), download_image<float>(context, maps.gray, w, h)};
+}
+
+Raycaster::Raycaster(engine::Context& context)
+    : kernel_(context, {&shaders::raycast_raycast,
+                        std::vector<engine::BindingType>(6, engine::BindingType::StorageBuffer),
+                        sizeof(gpu::TsdfViewPush),
+                        {8, 8, 1},
+                        {}}) {}
+
+void Raycaster::record(engine::Stream& s, const TsdfVolume& volume, const RaycastMaps& maps,
+                       const Pose& world_from_camera, ViewRange range) const {
+  const auto push = make_view_push(volume, maps.intrinsics, world_from_camera, range);
+  s.time("raycast", [&] {
+    s.dispatch_2d(kernel_, {maps.depth, maps.vertex, maps.normal, maps.rgba, maps.intensity, maps.gray}, push,
+                  static_cast<std::uint32_t>(maps.intrinsics.width),
+                  static_cast<std::uint32_t>(maps.intrinsics.height));
+    s.barrier();
+  });
+}
+
+}  // namespace slamm

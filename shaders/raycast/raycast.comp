@@ -1,0 +1,113 @@
+#version 460
+// Upsilon, ray casting of a TSDF volume into a virtual camera (DESIGN.md section 5): per pixel,
+// march from the near plane (or the volume's entry) in steps of max(voxel, 0.8 mu F) while the
+// nearest-voxel tsdf is positive, find the first + to - crossing of the trilinear tsdf among
+// observed voxels, refine it by linear interpolation, and shade. Outputs (camera frame of the
+// virtual camera): depth, vertex, normal (normalised central-difference gradient, facing the
+// camera), colour, intensity, and the Phong-shaded "virtual gray". Misses write zeros.
+#extension GL_GOOGLE_include_directive : require
+#include "slamm_workgroup.glsl"
+#include "tsdf_sample.glsl"
+
+layout(push_constant) uniform PushBlock { TsdfViewPush p; };
+layout(std430, binding = 0) writeonly buffer Depth { float depth[]; };
+layout(std430, binding = 1) writeonly buffer Vertex { vec4 vertex[]; };
+layout(std430, binding = 2) writeonly buffer Normal { vec4 normal[]; };
+layout(std430, binding = 3) writeonly buffer Colour { uint rgba[]; };
+layout(std430, binding = 4) writeonly buffer Intensity { float intensity[]; };
+layout(std430, binding = 5) writeonly buffer Gray { float gray[]; };
+
+void write_miss(uint i) {
+  depth[i] = 0.0;
+  vertex[i] = vec4(0.0);
+  normal[i] = vec4(0.0);
+  rgba[i] = 0u;
+  intensity[i] = 0.0;
+  gray[i] = 0.0;
+}
+
+// The ray's parameter range inside the volume box [0, side]^3 (slab test), t along dir.
+vec2 box_range(vec3 origin, vec3 dir, float side) {
+  const vec3 inv = 1.0 / dir;
+  const vec3 a = (vec3(0.0) - origin) * inv, b = (vec3(side) - origin) * inv;
+  const vec3 lo = min(a, b), hi = max(a, b);
+  return vec2(max(max(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+}
+
+void main() {
+  const uvec2 pixel = gl_GlobalInvocationID.xy;
+  if (pixel.x >= p.image_size.x || pixel.y >= p.image_size.y) return;
+  const uint i = pixel.y * p.image_size.x + pixel.x;
+
+  // t is the camera-frame depth: the ray is origin + t * dir with dir = R_vc (x', y', 1).
+  const vec3 ray_c = vec3((float(pixel.x) - p.intrinsics.z) / p.intrinsics.x,
+                          (float(pixel.y) - p.intrinsics.w) / p.intrinsics.y, 1.0);
+  const vec3 origin = inverse_transform_point(p.camera_from_volume, vec3(0.0)) / p.voxel_size;
+  const vec3 dir = inverse_rotate_vector(p.camera_from_volume, ray_c) / p.voxel_size;  // voxels per unit t
+  const float side = float(p.n);
+  const vec2 range = box_range(origin, dir, side);
+  float t = max(range.x, p.near_plane);
+  const float t_end = min(range.y, p.far_plane);
+  if (t >= t_end) {
+    write_miss(i);
+    return;
+  }
+  Voxels volume = Voxels(p.voxels);
+  const float per_voxel = 1.0 / length(dir);  // t per voxel of travel
+  const float mu_voxels = p.truncation / p.voxel_size;
+  float t_prev = t;
+  float f_prev = 1.0;
+  bool have_prev = false;
+  float t_hit = -1.0;
+  while (t < t_end) {
+    const vec3 pos = origin + t * dir;
+    const float coarse = tsdf_nearest(volume, pos, p.n);
+    if (coarse < 1.0) {
+      const vec2 s = tsdf_trilinear(volume, pos, p.n);
+      if (s.y > 0.0) {
+        if (have_prev && f_prev > 0.0 && s.x < 0.0) {
+          t_hit = t_prev + (t - t_prev) * f_prev / (f_prev - s.x);
+          break;
+        }
+        if (s.x < 0.0) break;  // entered behind a surface seen from the other side
+        t_prev = t;
+        f_prev = s.x;
+        have_prev = true;
+      } else {
+        have_prev = false;
+      }
+    } else {
+      have_prev = false;
+    }
+    // Far from the surface the tsdf bounds the distance to it; near it, one voxel at a time.
+    t += max(1.0, 0.8 * mu_voxels * coarse) * per_voxel;
+  }
+  if (t_hit < 0.0) {
+    write_miss(i);
+    return;
+  }
+  const vec3 hit = origin + t_hit * dir;
+  const vec3 gradient = vec3(
+      tsdf_trilinear(volume, hit + vec3(1, 0, 0), p.n).x - tsdf_trilinear(volume, hit - vec3(1, 0, 0), p.n).x,
+      tsdf_trilinear(volume, hit + vec3(0, 1, 0), p.n).x - tsdf_trilinear(volume, hit - vec3(0, 1, 0), p.n).x,
+      tsdf_trilinear(volume, hit + vec3(0, 0, 1), p.n).x - tsdf_trilinear(volume, hit - vec3(0, 0, 1), p.n).x);
+  const float g = length(gradient);
+  if (g <= 0.0) {
+    write_miss(i);
+    return;
+  }
+  vec3 n_c = rotate_vector(p.camera_from_volume, gradient / g);
+  const vec3 point = ray_c * t_hit;
+  const vec3 to_camera = -normalize(point);
+  if (dot(n_c, to_camera) < 0.0) n_c = -n_c;
+  const vec3 colour = colour_trilinear(volume, hit, p.n);
+
+  depth[i] = t_hit;
+  vertex[i] = vec4(point, 1.0);
+  normal[i] = vec4(n_c, 1.0);
+  rgba[i] = packUnorm4x8(vec4(colour, 1.0));
+  intensity[i] = dot(colour, vec3(0.299, 0.587, 0.114));
+  // Phong with the light at the camera: ambient + diffuse + a little specular.
+  const float lambert = max(dot(n_c, to_camera), 0.0);
+  gray[i] = 0.1 + 0.75 * lambert + 0.15 * pow(lambert, 16.0);
+}

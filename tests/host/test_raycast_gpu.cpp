@@ -1,0 +1,224 @@
+// Upsilon, ray casting, on the GPU: against the analytic depth of a plane and spheres, against
+// reference::raycast on the same volume from random poses, and fusion followed by ray casting
+// from the same pose reproducing the fused depth.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+
+#include "engine/stream.h"
+#include "host/core/gpu_image.h"
+#include "host/slam/raycaster.h"
+#include "host/slam/synthetic_frame.h"
+#include "host/slam/tsdf_integrator.h"
+#include "host/slam/tsdf_reference.h"
+#include "host/slam/tsdf_volume.h"
+#include "host/io/preview_images.h"
+#include "tests/support/figures.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/random.h"
+
+namespace slamm {
+namespace {
+
+constexpr int kW = 160, kH = 120;
+const Intrinsics kK{140.0f, 140.0f, 79.5f, 59.5f, kW, kH};
+
+// The analytic scene in world coordinates: a floor plane y = 0.3 (camera y points down) and
+// spheres standing on it; signed distance positive in free space.
+struct Scene {
+  struct Sphere {
+    Eigen::Vector3d c;
+    double r;
+  };
+  std::vector<Sphere> spheres;
+  double sdf(const Eigen::Vector3d& p) const {
+    double d = 0.3 - p.y();
+    for (const auto& s : spheres) d = std::min(d, (p - s.c).norm() - s.r);
+    return d;
+  }
+  // Depth along the camera z of the first hit of a camera-frame ray (camera at the origin).
+  std::optional<double> depth(const Eigen::Vector3d& ray) const {
+    std::optional<double> best;
+    if (ray.y() > 0) best = 0.3 / ray.y();
+    const Eigen::Vector3d u = ray.normalized();
+    for (const auto& s : spheres) {
+      const double b = u.dot(s.c), c = s.c.squaredNorm() - s.r * s.r, disc = b * b - c;
+      if (disc < 0) continue;
+      const double t = b - std::sqrt(disc);
+      if (t <= 0) continue;
+      const double z = t * u.z();
+      if (!best || z < *best) best = z;
+    }
+    return best;
+  }
+};
+
+Scene random_scene(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scene scene;
+  for (int i = 0; i < 3; ++i) {
+    const double r = 0.08 + 0.1 * u(rng);
+    scene.spheres.push_back({{-0.35 + 0.7 * u(rng), 0.3 - r, 0.9 + 0.5 * u(rng)}, r});
+  }
+  return scene;
+}
+
+// The scene sampled into a grid as a perfect fusion would leave it: tsdf = clamp(sdf / mu),
+// observed wherever sdf > -mu (in front of and within the band), unobserved behind.
+TsdfGrid analytic_grid(const Scene& scene, int n, double side, const Pose& world_from_volume) {
+  TsdfGrid grid(n, side / n, 4.0 * side / n);
+  grid.world_from_volume = world_from_volume;
+  for (int z = 0; z < n; ++z) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const Eigen::Vector3d p = world_from_volume * (Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5) * grid.voxel_size);
+        const double d = scene.sdf(p);
+        const std::size_t i = grid.index(x, y, z);
+        if (d < -grid.truncation) continue;
+        grid.tsdf[i] = static_cast<float>(std::clamp(d / grid.truncation, -1.0, 1.0));
+        grid.weight[i] = 1.0f;
+        grid.rgba[i] = 0xff000000u | (static_cast<std::uint32_t>(x * 4) & 0xffu) | ((static_cast<std::uint32_t>(z * 4) & 0xffu) << 8);
+      }
+    }
+  }
+  return grid;
+}
+
+class RaycastGpu : public test::GpuTest {
+ protected:
+  std::mt19937 rng{test::fresh_seed()};
+  Raycaster raycaster{context()};
+
+  RaycastImages cast(const TsdfVolume& volume, const Intrinsics& k, const Pose& pose) {
+    RaycastMaps maps(context(), k);
+    engine::Stream s(context());
+    s.begin();
+    for (const auto* b : {&maps.depth, &maps.vertex, &maps.normal, &maps.rgba, &maps.intensity, &maps.gray}) {
+      s.fill(*b, test::kPoison);
+    }
+    s.barrier();
+    raycaster.record(s, volume, maps, pose);
+    s.submit_and_wait();
+    auto images = read_back(context(), maps);
+    EXPECT_EQ(test::count_poison_in(images.depth.pixels) + test::count_poison_in(images.vertex.pixels) +
+                  test::count_poison_in(images.normal.pixels) + test::count_poison_in(images.gray.pixels),
+              0u);
+    return images;
+  }
+};
+
+// A 1.6 m volume that holds the floor and spheres in front of the camera (at the origin).
+const Pose kVolumePose(Eigen::Translation3d(-0.8, -0.9, 0.3));
+
+TEST_F(RaycastGpu, DepthMatchesTheAnalyticSceneWithinAVoxel) {
+  const Scene scene = random_scene(rng);
+  const TsdfGrid grid = analytic_grid(scene, 128, 1.6, kVolumePose);
+  TsdfVolume volume(context(), {128, 1.6, kVolumePose, 4.0, 100.0f});
+  volume.upload(context(), grid);
+  const auto out = cast(volume, kK, Pose::Identity());
+  std::size_t expected = 0, wrong = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const Eigen::Vector3d ray((x - double{kK.cx}) / double{kK.fx}, (y - double{kK.cy}) / double{kK.fy}, 1.0);
+      const auto truth = scene.depth(ray);
+      const Eigen::Vector3d hit_point = truth ? Eigen::Vector3d(ray * *truth) : Eigen::Vector3d::Zero();
+      // Only where the analytic hit lies well inside the volume.
+      const Eigen::Vector3d in_volume = kVolumePose.inverse() * hit_point;
+      if (!truth || (in_volume.array() < 0.05).any() || (in_volume.array() > 1.55).any()) continue;
+      ++expected;
+      const double d = out.depth.at(x, y);
+      if (d <= 0 || std::abs(d - *truth) > grid.voxel_size) ++wrong;
+    }
+  }
+  ASSERT_GT(expected, static_cast<std::size_t>(kW * kH / 5));
+  EXPECT_LE(wrong, expected / 200) << wrong << " of " << expected << " pixels miss or are off by more than a voxel";
+}
+
+TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
+  const Scene scene = random_scene(rng);
+  const TsdfGrid grid = analytic_grid(scene, 96, 1.6, kVolumePose);
+  TsdfVolume volume(context(), {96, 1.6, kVolumePose, 4.0, 100.0f});
+  volume.upload(context(), grid);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Vector6d twist;
+    twist << 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng);
+    const Pose pose = exp_se3(twist);
+    const auto gpu = cast(volume, kK, pose);
+    const auto cpu = reference::raycast(grid, kK, pose);
+    std::size_t bad = 0, hits = 0;
+    for (std::size_t i = 0; i < cpu.depth.size(); ++i) {
+      hits += cpu.depth.pixels[i] > 0;
+      const bool both = cpu.depth.pixels[i] > 0 && gpu.depth.pixels[i] > 0;
+      const bool neither = cpu.depth.pixels[i] == 0 && gpu.depth.pixels[i] == 0;
+      const bool close = both && std::abs(cpu.depth.pixels[i] - gpu.depth.pixels[i]) < 1e-4f &&
+                         glm::distance(cpu.normal.pixels[i], gpu.normal.pixels[i]) < 1e-3f &&
+                         std::abs(cpu.gray.pixels[i] - gpu.gray.pixels[i]) < 1e-3f;
+      if (!(neither || close) && bad == 0) {
+        std::printf("first difference at %zu: cpu depth %g gpu depth %g, normals (%g %g %g) (%g %g %g), gray %g %g\n", i,
+                    double{cpu.depth.pixels[i]}, double{gpu.depth.pixels[i]}, double{cpu.normal.pixels[i].x},
+                    double{cpu.normal.pixels[i].y}, double{cpu.normal.pixels[i].z}, double{gpu.normal.pixels[i].x},
+                    double{gpu.normal.pixels[i].y}, double{gpu.normal.pixels[i].z}, double{cpu.gray.pixels[i]},
+                    double{gpu.gray.pixels[i]});
+      }
+      bad += !(neither || close);
+    }
+    EXPECT_GT(hits, cpu.depth.size() / 6);
+    // A ray grazing a silhouette may take one more or one fewer voxel step on one side.
+    EXPECT_LE(bad, cpu.depth.size() / 500) << bad << " pixels differ (trial " << trial << ")";
+  }
+}
+
+TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {
+  const auto frame = make_synthetic_frame(test::fresh_seed(), kW, kH, 0.0f);
+  Image<float> depth(kW, kH);
+  for (std::size_t i = 0; i < depth.size(); ++i) depth.pixels[i] = static_cast<float>(frame.depth.pixels[i]) * 0.001f;
+  engine::Buffer d(context(), depth.size() * 4, engine::MemoryIntent::DeviceLocal, "depth");
+  engine::Buffer c(context(), depth.size() * 4, engine::MemoryIntent::DeviceLocal, "rgba");
+  upload_image(context(), d, depth);
+  upload_image(context(), c, frame.rgba);
+  const TsdfVolumeConfig config{128, 3.2, Pose(Eigen::Translation3d(-1.6, -1.6, 0.2)), 5.0, 100.0f};
+  TsdfVolume volume(context(), config);
+  TsdfIntegrator integrator(context(), frame.intrinsics);
+  engine::Stream s(context());
+  s.begin();
+  volume.clear(s);
+  s.barrier();
+  integrator.record(s, volume, d, c, nullptr, Pose::Identity());
+  s.submit_and_wait();
+  const auto out = cast(volume, frame.intrinsics, Pose::Identity());
+  test::write_figure("raycast_after_fusion_gray.png", io::intensity_preview(out.gray));
+  test::write_figure("raycast_after_fusion_input.png", io::depth_preview(depth, 0.2f, 3.0f));
+  // Pixels whose measured point lies inside the volume, away from its faces.
+  std::vector<double> errors;
+  std::size_t inside = 0;
+  const double margin = 3 * volume.voxel_size();
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const double z = depth.at(x, y);
+      if (z <= 0) continue;
+      const Eigen::Vector3d p((x - double{frame.intrinsics.cx}) / double{frame.intrinsics.fx} * z,
+                              (y - double{frame.intrinsics.cy}) / double{frame.intrinsics.fy} * z, z);
+      const Eigen::Vector3d v = config.world_from_volume.inverse() * p;
+      if ((v.array() < margin).any() || (v.array() > config.side - margin).any()) continue;
+      ++inside;
+      if (out.depth.at(x, y) > 0) errors.push_back(std::abs(double{out.depth.at(x, y)} - z));
+    }
+  }
+  ASSERT_GT(inside, depth.size() / 3);
+  // Rays that graze the table (the camera is level, 0.4 m above it, so it is seen nearly
+  // edge-on and its projective band is thin) or a box's silhouette may miss: a few percent.
+  ASSERT_GT(errors.size(), inside * 95 / 100) << "measured pixels inside the volume must be hit";
+  std::sort(errors.begin(), errors.end());
+  const double voxel = volume.voxel_size();
+  EXPECT_LT(errors[errors.size() / 2], 0.25 * voxel) << "median error";
+  EXPECT_LT(errors[errors.size() * 95 / 100], voxel) << "95th percentile";
+}
+
+}  // namespace
+}  // namespace slamm
