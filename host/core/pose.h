@@ -14,8 +14,8 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 // Why a 4x4 matrix is not a rigid transform ("" when it is): non-finite entries, a last row
 // other than 0 0 0 1, or a rotation block that is not orthonormal with determinant +1 within
-// `tolerance` (data sets store poses with ~1e-6 rounding).
-std::string rigidity_problem(const Eigen::Matrix4d& m, double tolerance = 1e-4);
+// `tolerance` (7-Scenes poses, from KinectFusion tracking, are off orthonormal by ~1.6e-4).
+std::string rigidity_problem(const Eigen::Matrix4d& m, double tolerance = 1e-3);
 
 // The nearest rotation (SVD) with the same translation: removes text-file rounding.
 Pose orthonormalized(const Eigen::Matrix4d& m);

@@ -14,10 +14,15 @@ namespace slamm::io {
 namespace {
 
 constexpr const char* kIntrinsicsFile = "camera-intrinsics.txt";
+// How far a pose file's rotation may be from orthonormal (max |R^T R - I|). 7-Scenes' poses come
+// from KinectFusion tracking and every redkitchen frame is off by 1.5e-4 to 1.6e-4, above
+// rigidity_problem's default; 1e-3 still rejects any real scale or shear (a 1 % scale is 2e-2),
+// and orthonormalized() removes what is left.
+constexpr double kPoseFileTolerance = 1e-3;
 
-}  // namespace
-
-Intrinsics read_intrinsics(const std::filesystem::path& path) {
+// Every whitespace-separated token of a small numeric text file, each of which must be a
+// number (NaN and infinity parse; the callers decide whether they are allowed).
+std::vector<double> read_numbers(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "file not found or unreadable");
   std::vector<double> values;
@@ -31,6 +36,13 @@ Intrinsics read_intrinsics(const std::filesystem::path& path) {
       throw InputError(path, fmt::format("'{}' is not a number", token));
     }
   }
+  return values;
+}
+
+}  // namespace
+
+Intrinsics read_intrinsics(const std::filesystem::path& path) {
+  const std::vector<double> values = read_numbers(path);
   if (values.size() != 9) {
     throw InputError(path, fmt::format("expected a 3x3 matrix (9 numbers), found {}", values.size()));
   }
@@ -50,7 +62,23 @@ Intrinsics read_intrinsics(const std::filesystem::path& path) {
   return k;
 }
 
-FrameFolder::FrameFolder(const std::filesystem::path& folder) : folder_(folder) {
+Pose read_pose_matrix(const std::filesystem::path& path) {
+  const std::vector<double> values = read_numbers(path);
+  if (values.size() != 16) {
+    throw InputError(path, fmt::format("expected a 4x4 matrix (16 numbers), found {}", values.size()));
+  }
+  Eigen::Matrix4d m;
+  for (Eigen::Index r = 0; r < 4; ++r) {
+    for (Eigen::Index c = 0; c < 4; ++c) m(r, c) = values[static_cast<std::size_t>(4 * r + c)];
+  }
+  if (const std::string problem = rigidity_problem(m, kPoseFileTolerance); !problem.empty()) {
+    throw InputError(path, problem);
+  }
+  return orthonormalized(m);
+}
+
+FrameFolder::FrameFolder(const std::filesystem::path& folder, double depth_scale)
+    : folder_(folder), depth_scale_(checked_depth_scale(folder, depth_scale)) {
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) throw InputError(folder, "not a folder");
   const std::regex pattern(R"(frame-(\d+)\.depth\.png)");
@@ -66,6 +94,24 @@ FrameFolder::FrameFolder(const std::filesystem::path& folder) : folder_(folder) 
   const auto first = read_depth_png(depth_path(0));
   intrinsics_.width = first.width;
   intrinsics_.height = first.height;
+
+  // Poses are all-or-nothing: a folder where some frames lack one is a broken copy, and a
+  // trajectory with holes would silently skew every metric computed against it.
+  std::vector<bool> has_pose(ids_.size());
+  std::size_t with_pose = 0;
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    has_pose[i] = std::filesystem::exists(pose_path(i), ec);
+    if (has_pose[i]) ++with_pose;
+  }
+  if (with_pose == 0) return;
+  poses_.reserve(ids_.size());
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    if (!has_pose[i]) {
+      throw InputError(pose_path(i), fmt::format("pose file missing ({} of the {} frames have one)", with_pose,
+                                                 ids_.size()));
+    }
+    poses_.push_back(read_pose_matrix(pose_path(i)));
+  }
 }
 
 std::filesystem::path FrameFolder::depth_path(std::size_t i) const {
@@ -76,19 +122,24 @@ std::filesystem::path FrameFolder::colour_path(std::size_t i) const {
   return folder_ / fmt::format("frame-{}.color.png", ids_.at(i));
 }
 
+std::filesystem::path FrameFolder::pose_path(std::size_t i) const {
+  return folder_ / fmt::format("frame-{}.pose.txt", ids_.at(i));
+}
+
+std::optional<Pose> FrameFolder::ground_truth(std::size_t i) const {
+  if (poses_.empty()) return std::nullopt;
+  return poses_.at(i);
+}
+
 RgbdFrame FrameFolder::load(std::size_t i) const {
-  RgbdFrame frame{ids_.at(i), read_depth_png(depth_path(i)), read_colour_image(colour_path(i))};
-  const auto check_size = [&](const std::filesystem::path& p, int w, int h) {
-    if (w != intrinsics_.width || h != intrinsics_.height) {
-      throw InputError(p, fmt::format("image is {}x{}, the data set's depth is {}x{}", w, h,
-                                      intrinsics_.width, intrinsics_.height));
-    }
-  };
-  check_size(depth_path(i), frame.depth.width, frame.depth.height);
-  check_size(colour_path(i), frame.rgba.width, frame.rgba.height);
-  if (std::all_of(frame.depth.pixels.begin(), frame.depth.pixels.end(), [](auto v) { return v == 0; })) {
-    throw InputError(depth_path(i), "depth is all zero (no valid measurement)");
-  }
+  RgbdFrame frame;
+  frame.id = ids_.at(i);
+  frame.depth = read_depth_png(depth_path(i));
+  frame.rgba = read_colour_image(colour_path(i));
+  // The frame number, not the position in the folder, so that gaps in a subset keep their time.
+  frame.timestamp = std::stod(frame.id) / kFrameFolderRate;
+  frame.ground_truth = ground_truth(i);
+  check_frame_images(frame, intrinsics_, depth_path(i), colour_path(i));
   return frame;
 }
 

@@ -12,26 +12,14 @@
 #include "host/io/frame_folder.h"
 #include "host/io/image_io.h"
 #include "tests/support/data.h"
+#include "tests/support/expect_input_error.h"
 #include "tests/support/temp_dir.h"
 
 namespace slamm {
 namespace {
 
+using test::expect_input_error;
 using test::TempDir;
-
-// Expects fn to throw an InputError whose message names `file` and contains `problem`.
-template <class Fn>
-void expect_input_error(Fn&& fn, const std::filesystem::path& file, const std::string& problem) {
-  try {
-    fn();
-    ADD_FAILURE() << "expected an InputError about " << file;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
-    EXPECT_NE(what.find(problem), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
-  }
-}
 
 TEST(Intrinsics, ReadsAPinholeMatrix) {
   TempDir dir;
