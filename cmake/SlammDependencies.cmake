@@ -12,6 +12,9 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# tinygltf writes the .glb exports; Debian ships it as a shared library, so no translation unit
+# may define TINYGLTF_IMPLEMENTATION.
+find_package(TinyGLTF REQUIRED)
 if(SLAMM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
