@@ -76,7 +76,7 @@ Buffer::Buffer(Context& context, VkDeviceSize size, MemoryIntent intent, std::st
   context.throw_if_validation_errors();
 }
 
-std::span<std::byte> Buffer::mapped() {
+std::span<std::byte> Buffer::mapped() const {
   if (mapped_ == nullptr) {
     throw Error(fmt::format("buffer '{}' is device-local and has no host mapping", name_));
   }
@@ -89,7 +89,7 @@ std::span<std::byte> Buffer::mapped() {
   return {static_cast<std::byte*>(mapped_), static_cast<std::size_t>(size_)};
 }
 
-void Buffer::flush() {
+void Buffer::flush() const {
   if (coherent_ || mapped_ == nullptr) return;
   VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
   range.memory = memory_.get();

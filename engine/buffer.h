@@ -33,14 +33,15 @@ class Buffer {
 
   // Host access for Upload and Readback buffers (throws for DeviceLocal ones). Readback views
   // are made coherent with the GPU's writes first (the stream's wait has completed them).
-  std::span<std::byte> mapped();
+  // const like a pointer: the view, not the bytes, belongs to the Buffer object.
+  std::span<std::byte> mapped() const;
   template <class T>
-  std::span<T> mapped_as() {
+  std::span<T> mapped_as() const {
     auto bytes = mapped();
     return {reinterpret_cast<T*>(bytes.data()), bytes.size() / sizeof(T)};
   }
   // Makes host writes visible to the device on non-coherent memory (a no-op on coherent).
-  void flush();
+  void flush() const;
 
  private:
   Context* context_ = nullptr;

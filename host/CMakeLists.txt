@@ -4,19 +4,40 @@ add_library(slamm_host STATIC
   core/stats.cpp
   io/atomic_file.cpp
   io/frame_folder.cpp
+  io/gltf_writer.cpp
   io/image_io.cpp
+  io/ply_writer.cpp
   io/png_reader.cpp
   io/preview_images.cpp
+  io/rgbd_dataset.cpp
+  io/text_lines.cpp
+  io/trajectory_io.cpp
+  io/tum_dataset.cpp
+  mesh/marching_cubes.cpp
+  mesh/marching_cubes_tables.cpp
+  pipeline/fuse_job.cpp
+  slam/icp_params.cpp
+  slam/icp_reference.cpp
+  slam/icp_system.cpp
+  slam/icp_tracker.cpp
   slam/preprocess_kernels.cpp
   slam/preprocess_params.cpp
   slam/preprocess_readback.cpp
   slam/preprocess_reference.cpp
   slam/preprocessor.cpp
-  slam/synthetic_frame.cpp)
+  slam/synthetic_frame.cpp
+  slam/raycaster.cpp
+  slam/scene_slam.cpp
+  slam/tsdf_integrator.cpp
+  slam/tsdf_reference.cpp
+  slam/tsdf_view.cpp
+  slam/tsdf_volume.cpp
+  slam/trajectory_metrics.cpp)
 target_include_directories(slamm_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_host
   PUBLIC slamm_engine slamm_shaders slamm_gpu_structs slamm_opencv glm::glm fmt::fmt Eigen3::Eigen
   PRIVATE PNG::PNG
-  PRIVATE spdlog::spdlog slamm_warnings)
+  PRIVATE TinyGLTF::TinyGLTF
+  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json slamm_warnings)
 
 add_subdirectory(app)

@@ -15,6 +15,8 @@ slamm_add_shaders(
     fusion/cull_bricks.comp
     fusion/brick_dispatch.comp
     fusion/integrate.comp
+    raycast/raycast.comp
+    tracking/icp_reduce.comp
     test/affine.comp
     test/address_rewrite.comp
     test/image_scale.comp)

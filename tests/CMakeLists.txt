@@ -5,8 +5,10 @@
 include(GoogleTest)
 
 add_library(slamm_test_support STATIC
+  support/analytic_scene.cpp
   support/cli.cpp
   support/data.cpp
+  support/figures.cpp
   support/gpu_test.cpp
   support/random.cpp
   support/temp_dir.cpp)
@@ -39,7 +41,19 @@ endfunction()
 slamm_test(test_engine_unit "unit" engine/test_device_choice.cpp)
 slamm_test(test_shared_layout "unit" engine/test_shared_layout.cpp)
 slamm_test(test_io "unit" host/test_io.cpp)
+slamm_test(test_datasets "unit" host/test_datasets.cpp)
+slamm_test(test_trajectory_metrics "unit" host/test_trajectory_metrics.cpp)
 slamm_test(test_engine_gpu "gpu" engine/test_engine_gpu.cpp)
 slamm_test(test_large_buffer "gpu,slow" engine/test_large_buffer.cpp)
 slamm_test(test_preprocess_gpu "gpu" host/test_preprocess_gpu.cpp)
+slamm_test(test_tsdf_fusion_gpu "gpu" host/test_tsdf_fusion_gpu.cpp)
+slamm_test(test_raycast_gpu "gpu" host/test_raycast_gpu.cpp)
+slamm_test(test_icp_gpu "gpu" host/test_icp_gpu.cpp)
+slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
+# The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
+# installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.
+find_program(NODE node)
+target_compile_definitions(test_mesh_export PRIVATE
+  SLAMM_NODE="${NODE}"
+  SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
 slamm_test(test_cli "e2e" e2e/test_cli.cpp)

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   slamm::app::add_devices_command(app);
   slamm::app::add_preprocess_command(app);
   slamm::app::add_bench_command(app);
+  slamm::app::add_fuse_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

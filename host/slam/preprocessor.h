@@ -39,6 +39,7 @@ class Preprocessor {
   const Intrinsics& intrinsics() const noexcept { return intrinsics_; }
   const PreprocessParams& params() const noexcept { return params_; }
   const engine::Buffer& raw_metres() const noexcept { return raw_metres_; }
+  const engine::Buffer& rgba() const noexcept { return rgba_; }  // the frame's colour, RGBA8
   const PyramidLevel& level(int i) const { return levels_.at(static_cast<std::size_t>(i)); }
   int level_count() const noexcept { return static_cast<int>(levels_.size()); }
 

@@ -19,75 +19,19 @@
 #include "host/slam/tsdf_volume.h"
 #include "host/io/preview_images.h"
 #include "tests/support/figures.h"
+#include "tests/support/analytic_scene.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/random.h"
 
 namespace slamm {
 namespace {
 
+using test::Scene;
+using test::analytic_grid;
+using test::random_scene;
+
 constexpr int kW = 160, kH = 120;
 const Intrinsics kK{140.0f, 140.0f, 79.5f, 59.5f, kW, kH};
-
-// The analytic scene in world coordinates: a floor plane y = 0.3 (camera y points down) and
-// spheres standing on it; signed distance positive in free space.
-struct Scene {
-  struct Sphere {
-    Eigen::Vector3d c;
-    double r;
-  };
-  std::vector<Sphere> spheres;
-  double sdf(const Eigen::Vector3d& p) const {
-    double d = 0.3 - p.y();
-    for (const auto& s : spheres) d = std::min(d, (p - s.c).norm() - s.r);
-    return d;
-  }
-  // Depth along the camera z of the first hit of a camera-frame ray (camera at the origin).
-  std::optional<double> depth(const Eigen::Vector3d& ray) const {
-    std::optional<double> best;
-    if (ray.y() > 0) best = 0.3 / ray.y();
-    const Eigen::Vector3d u = ray.normalized();
-    for (const auto& s : spheres) {
-      const double b = u.dot(s.c), c = s.c.squaredNorm() - s.r * s.r, disc = b * b - c;
-      if (disc < 0) continue;
-      const double t = b - std::sqrt(disc);
-      if (t <= 0) continue;
-      const double z = t * u.z();
-      if (!best || z < *best) best = z;
-    }
-    return best;
-  }
-};
-
-Scene random_scene(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Scene scene;
-  for (int i = 0; i < 3; ++i) {
-    const double r = 0.08 + 0.1 * u(rng);
-    scene.spheres.push_back({{-0.35 + 0.7 * u(rng), 0.3 - r, 0.9 + 0.5 * u(rng)}, r});
-  }
-  return scene;
-}
-
-// The scene sampled into a grid as a perfect fusion would leave it: tsdf = clamp(sdf / mu),
-// observed wherever sdf > -mu (in front of and within the band), unobserved behind.
-TsdfGrid analytic_grid(const Scene& scene, int n, double side, const Pose& world_from_volume) {
-  TsdfGrid grid(n, side / n, 4.0 * side / n);
-  grid.world_from_volume = world_from_volume;
-  for (int z = 0; z < n; ++z) {
-    for (int y = 0; y < n; ++y) {
-      for (int x = 0; x < n; ++x) {
-        const Eigen::Vector3d p = world_from_volume * (Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5) * grid.voxel_size);
-        const double d = scene.sdf(p);
-        const std::size_t i = grid.index(x, y, z);
-        if (d < -grid.truncation) continue;
-        grid.tsdf[i] = static_cast<float>(std::clamp(d / grid.truncation, -1.0, 1.0));
-        grid.weight[i] = 1.0f;
-        grid.rgba[i] = 0xff000000u | (static_cast<std::uint32_t>(x * 4) & 0xffu) | ((static_cast<std::uint32_t>(z * 4) & 0xffu) << 8);
-      }
-    }
-  }
-  return grid;
-}
 
 class RaycastGpu : public test::GpuTest {
  protected:

@@ -1,0 +1,31 @@
+// `slamm fuse --dataset DIR --out OUT`: dense scene SLAM of a recorded sequence.
+#include <memory>
+
+#include "host/app/commands.h"
+#include "host/pipeline/fuse_job.h"
+
+namespace slamm::app {
+
+void add_fuse_command(CLI::App& app) {
+  auto o = std::make_shared<FuseOptions>();
+  auto* cmd = app.add_subcommand("fuse", "Track and fuse an RGB-D sequence into a TSDF; export mesh, trajectory, metrics");
+  cmd->add_option("--dataset", o->dataset, "Frame-folder or TUM RGB-D data set")->required();
+  cmd->add_option("--out", o->out, "Output folder")->required();
+  cmd->add_option("--resolution", o->resolution, "Voxels per side (multiple of 8, up to 512)")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1024));
+  cmd->add_option("--volume-size", o->volume_size, "Volume side in metres (default: fit the first frame)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-frames", o->max_frames, "Process at most this many frames")->check(CLI::PositiveNumber);
+  std::map<std::string, io::DatasetFormat> formats{
+      {"auto", io::DatasetFormat::Auto}, {"frames", io::DatasetFormat::Frames}, {"tum", io::DatasetFormat::Tum}};
+  cmd->add_option("--format", o->format, "auto, frames or tum")->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+  cmd->add_option("--depth-scale", o->depth_scale, "Metres per raw depth unit (default: 0.001 frames, 1/5000 TUM)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--photometric-weight", o->photometric_weight,
+                  "Weight of the RGB term against the point-to-plane term in tracking (0 = depth only)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([o] { run_fuse(*o); });
+}
+
+}  // namespace slamm::app

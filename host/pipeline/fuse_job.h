@@ -1,0 +1,28 @@
+// `slamm fuse`: dense SLAM of a recorded RGB-D sequence (frame folder or TUM) - track, fuse,
+// ray cast every frame - and its outputs: trajectory, mesh (glTF + PLY), metrics and ray-cast
+// figures.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "host/io/rgbd_dataset.h"
+
+namespace slamm {
+
+struct FuseOptions {
+  std::filesystem::path dataset;
+  std::filesystem::path out;
+  int resolution = 256;
+  std::optional<double> volume_size;  // metres; default: fit from the first frame's depth
+  std::optional<std::size_t> max_frames;
+  io::DatasetFormat format = io::DatasetFormat::Auto;
+  std::optional<double> depth_scale;
+  int raycast_every = 10;             // OUT/raycast/NNNNNN.png every this many frames
+  std::optional<float> photometric_weight;  // E's RGB term against its point-to-plane term
+};
+
+// Runs the job; prints a progress line; throws InputError / engine errors on bad input.
+void run_fuse(const FuseOptions& options);
+
+}  // namespace slamm

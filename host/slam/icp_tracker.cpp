@@ -1,0 +1,105 @@
+#include "host/slam/icp_tracker.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "slamm_shaders/registry.h"
+
+namespace slamm {
+namespace {
+
+// 128 invocations per workgroup, each taking about 16 pixels (strided) of the level.
+constexpr std::uint32_t kLocal = 128, kPixelsPerInvocation = 16;
+
+std::uint32_t groups(const Intrinsics& k) {
+  const auto pixels = static_cast<std::uint64_t>(k.width) * static_cast<std::uint64_t>(k.height);
+  return static_cast<std::uint32_t>(std::max<std::uint64_t>(1, pixels / (kLocal * kPixelsPerInvocation)));
+}
+
+}  // namespace
+
+IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const IcpParams& params)
+    : context_(context),
+      params_(params),
+      kernel_(context, {&shaders::tracking_icp_reduce,
+                        std::vector<engine::BindingType>(7, engine::BindingType::StorageBuffer),
+                        sizeof(gpu::IcpPush),
+                        {kLocal, 1, 1},
+                        {}}),
+      partials_(context, std::uint64_t{groups(level0)} * SLAMM_ICP_TERMS * 4, engine::MemoryIntent::DeviceLocal,
+                "icp partials"),
+      readback_(context, std::uint64_t{groups(level0)} * SLAMM_ICP_TERMS * 4, engine::MemoryIntent::Readback,
+                "icp readback") {}
+
+IcpSystem IcpTracker::reduce(engine::Stream& s, const TrackingLevel& live, const TrackingLevel& ref, int level,
+                             const Pose& ref_from_live, double* gpu_ms) const {
+  const Intrinsics& k = live.intrinsics;
+  const auto push = make_icp_push(params_, level, k, ref_from_live);
+  const std::uint64_t bytes = std::uint64_t{groups(k)} * SLAMM_ICP_TERMS * 4;
+  s.begin();
+  s.time("track", [&] {
+    s.dispatch(kernel_, {*live.vertex, *live.normal, *live.intensity, *ref.vertex, *ref.normal, *ref.intensity, partials_},
+               push, engine::Groups{groups(k), 1, 1});
+    s.barrier();
+    s.copy(partials_, readback_, bytes);
+  });
+  s.submit_and_wait();
+  if (gpu_ms) {
+    for (const auto& t : s.timings()) *gpu_ms += t.ms;
+  }
+  IcpSystem system;
+  const auto rows = readback_.mapped_as<const float>();
+  system.add_partials(rows.first(static_cast<std::size_t>(bytes / 4)));
+  return system;
+}
+
+TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, const TrackingPyramid& ref,
+                              const Pose& world_from_ref, const Pose& guess) const {
+  TrackResult result;
+  result.world_from_live = guess;
+  Pose ref_from_live = world_from_ref.inverse() * guess;
+  IcpSystem last;
+  for (int level = 2; level >= 0; --level) {
+    const auto l = static_cast<std::size_t>(level);
+    for (int it = 0; it < params_.iterations[l]; ++it) {
+      const IcpSystem system = reduce(s, live[l], ref[l], level, ref_from_live, &result.gpu_ms);
+      ++result.iterations;
+      if (system.inliers < params_.min_inliers) {
+        result.failure = fmt::format("too few inliers ({:.0f}) at level {}", system.inliers, level);
+        return result;
+      }
+      const auto xi = system.solve();
+      if (!xi) {
+        result.failure = fmt::format("singular normal equations at level {}", level);
+        return result;
+      }
+      ref_from_live = exp_se3(*xi) * ref_from_live;
+      last = system;
+      // Converged: the step is below a micrometre and a microradian.
+      if (xi->head<3>().norm() < 1e-6 && xi->tail<3>().norm() < 1e-6) break;
+    }
+  }
+  const Intrinsics& k0 = live[0].intrinsics;
+  result.inlier_ratio = last.inliers / (static_cast<double>(k0.width) * k0.height);
+  result.rms_error = last.inliers > 0 ? std::sqrt(last.error / last.inliers) : 0;
+  const Pose estimate = world_from_ref * ref_from_live;
+  const Pose jump = guess.inverse() * estimate;
+  const double jump_deg = rotation_angle(jump) * 180.0 / std::numbers::pi;
+  if (result.inlier_ratio < params_.min_inlier_ratio) {
+    result.failure = fmt::format("only {:.1f} % of pixels are inliers", 100 * result.inlier_ratio);
+  } else if (last.min_eigenvalue_per_inlier() < params_.min_eigenvalue) {
+    result.failure = fmt::format("ill-conditioned: the geometry constrains the pose poorly ({:.2g})",
+                                 last.min_eigenvalue_per_inlier());
+  } else if (jump.translation().norm() > params_.max_translation || jump_deg > params_.max_rotation_deg) {
+    result.failure = fmt::format("implausible jump of {:.3f} m / {:.1f} deg", jump.translation().norm(), jump_deg);
+  } else {
+    result.ok = true;
+    result.world_from_live = estimate;
+  }
+  return result;
+}
+
+}  // namespace slamm

@@ -1,0 +1,61 @@
+// E: frame-to-model ICP+RGB tracking over a 3-level pyramid (coarse to fine), reductions on
+// the GPU (shaders/tracking/icp_reduce.comp), 6x6 Gauss-Newton solves on the host. It reports
+// failure - too few inliers, an ill-conditioned system, an implausible jump - instead of a pose.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+#include "engine/kernel.h"
+#include "engine/stream.h"
+#include "host/core/intrinsics.h"
+#include "host/core/pose.h"
+#include "host/slam/icp_params.h"
+#include "host/slam/icp_system.h"
+
+namespace slamm {
+
+// Camera-frame maps of one pyramid level: vec4 vertices and normals (w = 1 valid), float
+// intensity. The live frame's come from the Preprocessor, the reference's from ray casts.
+struct TrackingLevel {
+  const engine::Buffer* vertex = nullptr;
+  const engine::Buffer* normal = nullptr;
+  const engine::Buffer* intensity = nullptr;
+  Intrinsics intrinsics;
+};
+using TrackingPyramid = std::array<TrackingLevel, 3>;
+
+struct TrackResult {
+  bool ok = false;
+  Pose world_from_live = Pose::Identity();  // the estimate (the guess when !ok)
+  std::string failure;                      // why not ok
+  double inlier_ratio = 0;                  // level-0 inliers / level-0 pixels
+  double rms_error = 0;                     // scaled residuals, level 0, last iteration
+  int iterations = 0;
+  double gpu_ms = 0;                        // device time of the reductions
+};
+
+class IcpTracker {
+ public:
+  IcpTracker(engine::Context& context, const Intrinsics& level0, const IcpParams& params = {});
+
+  TrackResult track(engine::Stream& stream, const TrackingPyramid& live, const TrackingPyramid& reference,
+                    const Pose& world_from_reference, const Pose& guess_world_from_live) const;
+
+  // One reduction at `level` for the estimate ref_from_live (the tests compare it with the CPU).
+  IcpSystem reduce(engine::Stream& stream, const TrackingLevel& live, const TrackingLevel& reference, int level,
+                   const Pose& ref_from_live, double* gpu_ms = nullptr) const;
+
+  const IcpParams& params() const noexcept { return params_; }
+
+ private:
+  engine::Context& context_;
+  IcpParams params_;
+  engine::Kernel kernel_;
+  engine::Buffer partials_;
+  engine::Buffer readback_;
+};
+
+}  // namespace slamm

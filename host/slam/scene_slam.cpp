@@ -1,0 +1,91 @@
+#include "host/slam/scene_slam.h"
+
+#include <chrono>
+
+namespace slamm {
+namespace {
+
+double sum_ms(const engine::Stream& s, std::string_view prefix) {
+  double ms = 0;
+  for (const auto& t : s.timings()) {
+    if (t.name.starts_with(prefix)) ms += t.ms;
+  }
+  return ms;
+}
+
+}  // namespace
+
+SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
+                     const Pose& initial)
+    : context_(context),
+      config_(config),
+      preprocessor_(context, intrinsics, config.preprocess),
+      volume_(context, config.volume),
+      integrator_(context, intrinsics),
+      raycaster_(context),
+      tracker_(context, intrinsics, config.icp),
+      stream_(context),
+      pose_(initial) {
+  for (int l = 0; l < 3; ++l) reference_.emplace_back(context, intrinsics.level(l));
+  stream_.begin();
+  volume_.clear(stream_);
+  stream_.submit_and_wait();
+}
+
+TrackingPyramid SceneSlam::reference_pyramid() const {
+  TrackingPyramid p;
+  for (std::size_t l = 0; l < 3; ++l) {
+    p[l] = {&reference_[l].vertex, &reference_[l].normal, &reference_[l].intensity, reference_[l].intrinsics};
+  }
+  return p;
+}
+
+TrackingPyramid SceneSlam::live_pyramid() const {
+  TrackingPyramid p;
+  for (std::size_t l = 0; l < 3; ++l) {
+    const auto& level = preprocessor_.level(static_cast<int>(l));
+    p[l] = {&level.vertex, &level.normal, &level.intensity, level.intrinsics};
+  }
+  return p;
+}
+
+FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba) {
+  const auto start = std::chrono::steady_clock::now();
+  FrameReport report;
+
+  preprocessor_.upload(depth, rgba);
+  stream_.begin();
+  preprocessor_.record(stream_);
+  stream_.submit_and_wait();
+  for (const auto& t : stream_.timings()) report.preprocess_ms += t.ms;
+
+  // E: against the model as seen from the last pose. The first frame has no model yet.
+  if (fused_ > 0) {
+    const TrackResult r = tracker_.track(stream_, live_pyramid(), reference_pyramid(), pose_, pose_);
+    report.track_ms = r.gpu_ms;
+    report.tracked = r.ok;
+    report.failure = r.failure;
+    report.inlier_ratio = r.inlier_ratio;
+    report.iterations = r.iterations;
+    if (r.ok) pose_ = r.world_from_live;
+  }
+
+  // F and Upsilon: fuse only frames whose pose is known (the first, or tracked ones); a frame
+  // that failed to track keeps the last good pose and the model as it was.
+  if (fused_ == 0 || report.tracked) {
+    stream_.begin();
+    integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.rgba(), nullptr,
+                       pose_, config_.range);
+    for (const auto& maps : reference_) raycaster_.record(stream_, volume_, maps, pose_, config_.range);
+    stream_.submit_and_wait();
+    report.integrate_ms = sum_ms(stream_, "integrate");
+    report.raycast_ms = sum_ms(stream_, "raycast");
+    ++fused_;
+  }
+  report.world_from_camera = pose_;
+  ++frames_;
+  report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace slamm

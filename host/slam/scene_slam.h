@@ -1,0 +1,72 @@
+// Dense SLAM of the dominant object O_0 (the scene), KinectFusion style: every frame is
+// preprocessed, tracked against the ray cast of the model (E), fused into the TSDF S_0 (F), and
+// S_0 is ray cast at the new pose (Upsilon) for the next frame and for figures. process_frame()
+// reads like the paper: track -> integrate -> raycast.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/context.h"
+#include "engine/stream.h"
+#include "host/core/image.h"
+#include "host/core/intrinsics.h"
+#include "host/core/pose.h"
+#include "host/slam/icp_tracker.h"
+#include "host/slam/preprocessor.h"
+#include "host/slam/raycaster.h"
+#include "host/slam/tsdf_integrator.h"
+#include "host/slam/tsdf_volume.h"
+
+namespace slamm {
+
+struct SceneSlamConfig {
+  TsdfVolumeConfig volume;
+  PreprocessParams preprocess;
+  IcpParams icp;
+  ViewRange range;
+};
+
+struct FrameReport {
+  bool tracked = false;       // false for the first frame and when E reported failure
+  std::string failure;        // E's reason when it failed
+  double inlier_ratio = 0;    // E's level-0 inlier share
+  int iterations = 0;
+  Pose world_from_camera;     // the pose used for fusion (the last good one after a failure)
+  double preprocess_ms = 0, track_ms = 0, integrate_ms = 0, raycast_ms = 0;  // GPU time
+  double frame_ms = 0;        // wall-clock of the whole frame on the host
+};
+
+class SceneSlam {
+ public:
+  SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
+            const Pose& initial_world_from_camera);
+
+  FrameReport process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba);
+
+  const Pose& pose() const noexcept { return pose_; }
+  const TsdfVolume& volume() const noexcept { return volume_; }
+  // The model ray cast at the current pose, full resolution (the virtual image).
+  const RaycastMaps& virtual_view() const noexcept { return reference_[0]; }
+  std::size_t frames() const noexcept { return frames_; }
+
+ private:
+  TrackingPyramid reference_pyramid() const;
+  TrackingPyramid live_pyramid() const;
+
+  engine::Context& context_;
+  SceneSlamConfig config_;
+  Preprocessor preprocessor_;
+  TsdfVolume volume_;
+  TsdfIntegrator integrator_;
+  Raycaster raycaster_;
+  IcpTracker tracker_;
+  std::vector<RaycastMaps> reference_;
+  engine::Stream stream_;
+  Pose pose_;
+  std::size_t frames_ = 0;
+  std::size_t fused_ = 0;
+};
+
+}  // namespace slamm

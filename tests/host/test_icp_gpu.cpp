@@ -1,0 +1,121 @@
+// E, ICP+RGB tracking, on the GPU: the reduction against reference::icp_reduce, recovery of a
+// known motion on the analytic scene (< 1 mm, < 0.1 deg), and failure reports.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <optional>
+
+#include "engine/stream.h"
+#include "host/slam/icp_reference.h"
+#include "host/slam/icp_tracker.h"
+#include "host/slam/raycaster.h"
+#include "host/slam/tsdf_volume.h"
+#include "tests/support/analytic_scene.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/random.h"
+
+namespace slamm {
+namespace {
+
+const Intrinsics kK{280.0f, 280.0f, 159.5f, 119.5f, 320, 240};
+const Pose kVolumePose(Eigen::Translation3d(-0.8, -0.9, 0.3));
+
+// Ray casts of one volume at the three pyramid levels of a camera pose.
+struct CastPyramid {
+  std::vector<RaycastMaps> maps;
+  TrackingPyramid pyramid() const {
+    TrackingPyramid p;
+    for (std::size_t l = 0; l < 3; ++l) p[l] = {&maps[l].vertex, &maps[l].normal, &maps[l].intensity, maps[l].intrinsics};
+    return p;
+  }
+};
+
+class IcpGpu : public test::GpuTest {
+ protected:
+  std::mt19937 rng{test::fresh_seed()};
+  Raycaster raycaster{context()};
+  std::optional<TsdfVolume> volume;
+
+  void make_volume(const TsdfGrid& grid) {
+    volume.emplace(context(), TsdfVolumeConfig{grid.n, grid.side(), grid.world_from_volume, 4.0, 100.0f});
+    volume->upload(context(), grid);
+  }
+  CastPyramid cast(const Pose& pose) {
+    CastPyramid c;
+    engine::Stream s(context());
+    s.begin();
+    for (int l = 0; l < 3; ++l) {
+      c.maps.emplace_back(context(), kK.level(l));
+      raycaster.record(s, *volume, c.maps.back(), pose);
+    }
+    s.submit_and_wait();
+    return c;
+  }
+  Pose random_motion(double translation, double angle_deg) {
+    std::normal_distribution<double> g(0.0, 1.0);
+    Vector6d twist;
+    Eigen::Vector3d t(g(rng), g(rng), g(rng)), w(g(rng), g(rng), g(rng));
+    twist << translation * t.normalized(), angle_deg * std::numbers::pi / 180.0 * w.normalized();
+    return exp_se3(twist);
+  }
+};
+
+TEST_F(IcpGpu, ReductionMatchesReference) {
+  make_volume(test::analytic_grid(test::random_scene(rng), 128, 1.6, kVolumePose));
+  const Pose a = random_motion(0.02, 2.0), b = a * random_motion(0.02, 1.5);
+  const auto ref = cast(a), live = cast(b);
+  const IcpTracker tracker(context(), kK);
+  engine::Stream s(context());
+  const Pose guess = a.inverse() * b * random_motion(0.005, 0.5);
+  for (int level = 0; level < 3; ++level) {
+    const auto l = static_cast<std::size_t>(level);
+    const IcpSystem gpu = tracker.reduce(s, live.pyramid()[l], ref.pyramid()[l], level, guess);
+    const auto live_img = read_back(context(), live.maps[l]);
+    const auto ref_img = read_back(context(), ref.maps[l]);
+    const IcpSystem cpu = reference::icp_reduce({&live_img.vertex, &live_img.normal, &live_img.intensity},
+                                                {&ref_img.vertex, &ref_img.normal, &ref_img.intensity},
+                                                live.maps[l].intrinsics, tracker.params(), level, guess);
+    ASSERT_GT(cpu.inliers, 100) << "level " << level;
+    // Float accumulation order differs (per workgroup on the GPU), and a pair right at a
+    // threshold may go either way: agree to 0.1 %.
+    EXPECT_NEAR(gpu.inliers, cpu.inliers, 0.001 * cpu.inliers + 1) << "level " << level;
+    EXPECT_LT((gpu.jtj - cpu.jtj).norm(), 1e-3 * cpu.jtj.norm()) << "level " << level;
+    EXPECT_LT((gpu.jtr - cpu.jtr).norm(), 1e-3 * cpu.jtr.norm() + 1e-6) << "level " << level;
+    EXPECT_NEAR(gpu.error, cpu.error, 1e-3 * cpu.error + 1e-6) << "level " << level;
+  }
+}
+
+TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
+  make_volume(test::analytic_grid(test::random_scene(rng), 160, 1.6, kVolumePose));
+  const IcpTracker tracker(context(), kK);
+  engine::Stream s(context());
+  for (int trial = 0; trial < 3; ++trial) {
+    const Pose a = random_motion(0.02, 2.0);
+    const Pose motion = random_motion(0.02, 1.5);  // a brisk hand-held frame-to-frame motion
+    const Pose b = a * motion;
+    const auto ref = cast(a), live = cast(b);
+    const TrackResult r = tracker.track(s, live.pyramid(), ref.pyramid(), a, a);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const Pose error = b.inverse() * r.world_from_live;
+    EXPECT_LT(error.translation().norm(), 1e-3) << "trial " << trial;
+    EXPECT_LT(rotation_angle(error) * 180.0 / std::numbers::pi, 0.1) << "trial " << trial;
+    EXPECT_GT(r.inlier_ratio, 0.3);
+  }
+}
+
+TEST_F(IcpGpu, ReportsFailureInsteadOfAPose) {
+  make_volume(test::analytic_grid(test::random_scene(rng), 96, 1.6, kVolumePose));
+  const IcpTracker tracker(context(), kK);
+  engine::Stream s(context());
+  const auto live = cast(Pose::Identity());
+  // Looking away from the volume: the reference has no surface at all.
+  const Pose away = Pose(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()));
+  const auto empty = cast(away);
+  const TrackResult r = tracker.track(s, live.pyramid(), empty.pyramid(), away, Pose::Identity());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure.find("inliers"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.world_from_live.isApprox(Pose::Identity())) << "a failed track returns the guess";
+}
+
+}  // namespace
+}  // namespace slamm
