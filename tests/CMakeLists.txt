@@ -11,6 +11,7 @@ add_library(slamm_test_support STATIC
   support/figures.cpp
   support/gpu_test.cpp
   support/random.cpp
+  support/synthetic_sequence.cpp
   support/temp_dir.cpp)
 target_include_directories(slamm_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slamm_test_support PUBLIC
@@ -53,7 +54,10 @@ slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.
 find_program(NODE node)
-target_compile_definitions(test_mesh_export PRIVATE
-  SLAMM_NODE="${NODE}"
-  SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
 slamm_test(test_cli "e2e" e2e/test_cli.cpp)
+slamm_test(test_fuse_cli "e2e" e2e/test_fuse_cli.cpp)
+foreach(t test_mesh_export test_fuse_cli)
+  target_compile_definitions(${t} PRIVATE
+    SLAMM_NODE="${NODE}"
+    SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
+endforeach()

@@ -25,6 +25,9 @@ void add_fuse_command(CLI::App& app) {
   cmd->add_option("--photometric-weight", o->photometric_weight,
                   "Weight of the RGB term against the point-to-plane term in tracking (0 = depth only)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--raycast-every", o->raycast_every, "Write OUT/raycast/NNNNNN.png every N frames")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->callback([o] { run_fuse(*o); });
 }
 

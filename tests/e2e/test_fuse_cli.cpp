@@ -1,0 +1,97 @@
+// `slamm fuse` end to end: on a synthetic sequence with exact ground truth (tracking must hold
+// and the trajectory match), its outputs (trajectory, glTF that passes the Khronos validator,
+// PLY, metrics.json, ray-cast PNGs), and its bad-input errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/cli.h"
+#include "tests/support/synthetic_sequence.h"
+#include "tests/support/temp_dir.h"
+
+namespace slamm {
+namespace {
+
+using test::run_slamm;
+using test::TempDir;
+
+void expect_one_line_error(const test::CliResult& r, const std::string& needle) {
+  EXPECT_NE(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.status, -1) << "crashed: " << r.err;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
+}
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(FuseCli, TracksASyntheticSequenceAndWritesEveryOutput) {
+  const TempDir data, out;
+  test::write_synthetic_sequence(data.path(), 20);
+  const auto r = run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
+                           "' --resolution 128 --volume-size 2.4");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("frame 20/20"), std::string::npos) << r.out;
+  const auto metrics = read_json(out.path() / "metrics.json");
+  EXPECT_EQ(metrics["frames"], 20);
+  EXPECT_EQ(metrics["tracking_failures"], 0);
+  // Exact depth and a 1.9 cm voxel grid: the trajectory stays within a few millimetres.
+  EXPECT_LT(metrics["ate_rmse_m"].get<double>(), 0.005) << metrics.dump(2);
+  EXPECT_LT(metrics["rpe_rot_rmse_deg"].get<double>(), 0.2) << metrics.dump(2);
+  for (const char* stage : {"preprocess", "track", "integrate", "raycast", "frame_total"}) {
+    ASSERT_TRUE(metrics["ms"].contains(stage)) << stage;
+    for (const char* stat : {"median", "mean", "max"}) EXPECT_GT(metrics["ms"][stage][stat].get<double>(), 0.0) << stage;
+  }
+  // trajectory.txt: one TUM line per frame.
+  std::ifstream traj(out.path() / "trajectory.txt");
+  int lines = 0;
+  for (std::string line; std::getline(traj, line);) lines += !line.empty() && line[0] != '#';
+  EXPECT_EQ(lines, 20);
+  // Ray casts every 10th frame, PLY and a valid glTF.
+  EXPECT_FALSE(cv::imread((out.path() / "raycast" / "000010.png").string()).empty());
+  EXPECT_GT(std::filesystem::file_size(out.path() / "scene.ply"), 1000u);
+  const std::string validate = std::string("'") + SLAMM_NODE + "' '" + SLAMM_VALIDATE_GLTF + "' '" +
+                               (out.path() / "scene.glb").string() + "' > /dev/null";
+  EXPECT_EQ(std::system(validate.c_str()), 0) << "scene.glb fails the Khronos glTF validator";
+}
+
+TEST(FuseCli, RejectsAResolutionThatIsNotAMultipleOfEight) {
+  const TempDir data, out;
+  test::write_synthetic_sequence(data.path(), 1);
+  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
+                                  "' --resolution 100"),
+                        "multiple of 8");
+}
+
+TEST(FuseCli, RejectsAVolumeTooLargeForTheDevice) {
+  const TempDir data, out;
+  test::write_synthetic_sequence(data.path(), 1);
+  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
+                                  "' --resolution 1024"),
+                        "lower --resolution");
+}
+
+TEST(FuseCli, RejectsANanPose) {
+  const TempDir data, out;
+  test::write_synthetic_sequence(data.path(), 2);
+  std::ofstream(data.path() / "frame-000001.pose.txt") << "1 0 0 nan\n0 1 0 0\n0 0 1 0\n0 0 0 1\n";
+  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() + "'"),
+                        "frame-000001.pose.txt");
+}
+
+TEST(FuseCli, RejectsAMalformedTumList) {
+  const TempDir data, out;
+  std::ofstream(data.path() / "rgb.txt") << "# rgb\n1.0 rgb/1.png\n";
+  std::ofstream(data.path() / "depth.txt") << "# depth\n1.0\n";
+  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() + "'"),
+                        "depth.txt");
+}
+
+}  // namespace
+}  // namespace slamm
