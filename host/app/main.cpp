@@ -11,9 +11,11 @@
 int main(int argc, char** argv) {
   CLI::App app{"slamm: simultaneous localization, mapping and manipulation on Vulkan compute"};
   app.require_subcommand(1);
-  bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Log engine details to stderr");
-  app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn); });
+  int verbose = 0;
+  app.add_flag("-v,--verbose", verbose, "Log details to stderr (-vv: per-iteration tracking)");
+  app.parse_complete_callback([&] {
+    spdlog::set_level(verbose >= 2 ? spdlog::level::trace : verbose == 1 ? spdlog::level::debug : spdlog::level::warn);
+  });
   slamm::app::add_devices_command(app);
   slamm::app::add_preprocess_command(app);
   slamm::app::add_bench_command(app);

@@ -82,7 +82,11 @@ void run_fuse(const FuseOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < total; ++i) {
     const auto frame = i == 0 ? first : dataset->load(i);
-    const FrameReport r = slam.process_frame(frame.depth, frame.rgba);
+    if (o.ground_truth_poses && !frame.ground_truth) {
+      throw InputError(o.dataset, fmt::format("--ground-truth-poses, but frame {} has no pose", frame.id));
+    }
+    const FrameReport r =
+        slam.process_frame(frame.depth, frame.rgba, o.ground_truth_poses ? &*frame.ground_truth : nullptr);
     if (frame.ground_truth && i > 0 && truth.back()) {
       const Pose gt_step = truth.back()->inverse() * *frame.ground_truth;
       const Pose est_step = estimate.back().inverse() * r.world_from_camera;
@@ -91,7 +95,7 @@ void run_fuse(const FuseOptions& o) {
                     est_step.translation().norm(), Eigen::AngleAxisd(est_step.rotation()).angle() * 57.29577951308232);
     }
     if (frame.ground_truth) {
-      const Pose error = frame.ground_truth->inverse() * r.world_from_camera;
+      const Pose error = frame.ground_truth->inverse() * r.tracked_pose;
       spdlog::debug("frame {}: {} inliers {:.2f} iterations {} error {:.4f} m {:.2f} deg", frame.id,
                     r.tracked ? "tracked" : r.failure, r.inlier_ratio, r.iterations, error.translation().norm(),
                     Eigen::AngleAxisd(error.rotation()).angle() * 57.29577951308232);

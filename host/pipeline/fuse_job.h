@@ -20,6 +20,7 @@ struct FuseOptions {
   std::optional<double> depth_scale;
   int raycast_every = 10;             // OUT/raycast/NNNNNN.png every this many frames
   std::optional<float> photometric_weight;  // E's RGB term against its point-to-plane term
+  bool ground_truth_poses = false;  // fuse at the data set's poses (tracking still runs and is scored)
 };
 
 // Runs the job; prints a progress line; throws InputError / engine errors on bad input.

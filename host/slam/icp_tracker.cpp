@@ -1,6 +1,7 @@
 #include "host/slam/icp_tracker.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -77,6 +78,9 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
         return result;
       }
       ref_from_live = exp_se3(*xi) * ref_from_live;
+      spdlog::trace("icp level {} iteration {}: {:.0f} inliers, rms {:.3f}, step {:.5f} m {:.4f} rad", level, it,
+                    system.inliers, std::sqrt(system.error / std::max(1.0, system.inliers)), xi->head<3>().norm(),
+                    xi->tail<3>().norm());
       last = system;
       // Converged: the step is below a micrometre and a microradian.
       if (xi->head<3>().norm() < 1e-6 && xi->tail<3>().norm() < 1e-6) break;

@@ -49,7 +49,8 @@ TrackingPyramid SceneSlam::live_pyramid() const {
   return p;
 }
 
-FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba) {
+FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                     const Pose* known_pose) {
   const auto start = std::chrono::steady_clock::now();
   FrameReport report;
 
@@ -67,7 +68,12 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
     report.failure = r.failure;
     report.inlier_ratio = r.inlier_ratio;
     report.iterations = r.iterations;
+    report.tracked_pose = r.world_from_live;
     if (r.ok) pose_ = r.world_from_live;
+  }
+  if (known_pose) {
+    pose_ = *known_pose;
+    report.tracked = true;
   }
 
   // F and Upsilon: fuse only frames whose pose is known (the first, or tracked ones); a frame
@@ -83,6 +89,7 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
     ++fused_;
   }
   report.world_from_camera = pose_;
+  if (!known_pose && fused_ <= 1) report.tracked_pose = pose_;
   ++frames_;
   report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return report;

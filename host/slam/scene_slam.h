@@ -34,6 +34,7 @@ struct FrameReport {
   double inlier_ratio = 0;    // E's level-0 inlier share
   int iterations = 0;
   Pose world_from_camera;     // the pose used for fusion (the last good one after a failure)
+  Pose tracked_pose;          // E's estimate (equal to world_from_camera unless a pose was given)
   double preprocess_ms = 0, track_ms = 0, integrate_ms = 0, raycast_ms = 0;  // GPU time
   double frame_ms = 0;        // wall-clock of the whole frame on the host
 };
@@ -43,7 +44,10 @@ class SceneSlam {
   SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
             const Pose& initial_world_from_camera);
 
-  FrameReport process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba);
+  // With `known_pose` the frame is fused at that pose (e.g. ground truth) instead of the tracked
+  // one; tracking still runs, and the report holds its estimate in `tracked_pose`.
+  FrameReport process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                            const Pose* known_pose = nullptr);
 
   const Pose& pose() const noexcept { return pose_; }
   const TsdfVolume& volume() const noexcept { return volume_; }
