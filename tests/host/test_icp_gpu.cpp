@@ -99,7 +99,7 @@ TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
     const Pose error = b.inverse() * r.world_from_live;
     EXPECT_LT(error.translation().norm(), 1e-3) << "trial " << trial;
     EXPECT_LT(rotation_angle(error) * 180.0 / std::numbers::pi, 0.1) << "trial " << trial;
-    EXPECT_GT(r.inlier_ratio, 0.3);
+    EXPECT_GT(r.inlier_ratio, 0.15) << "the volume fills a quarter to a half of the view";
   }
 }
 
