@@ -33,18 +33,19 @@ RaycastImages read_back(engine::Context& context, const RaycastMaps& maps) {
           download_image<float>(context, maps.intensity, w, h), download_image<float>(context, maps.gray, w, h)};
 }
 
-Raycaster::Raycaster(engine::Context& context)
+Raycaster::Raycaster(engine::Context& context, bool skip_empty_bricks)
     : kernel_(context, {&shaders::raycast_raycast,
-                        std::vector<engine::BindingType>(6, engine::BindingType::StorageBuffer),
+                        std::vector<engine::BindingType>(7, engine::BindingType::StorageBuffer),
                         sizeof(gpu::TsdfViewPush),
                         {8, 8, 1},
-                        {}}) {}
+                        {engine::SpecConstant::u32(3, skip_empty_bricks ? 1u : 0u)}}) {}
 
 void Raycaster::record(engine::Stream& s, const TsdfVolume& volume, const RaycastMaps& maps,
                        const Pose& world_from_camera, ViewRange range) const {
   const auto push = make_view_push(volume, maps.intrinsics, world_from_camera, range);
   s.time("raycast", [&] {
-    s.dispatch_2d(kernel_, {maps.depth, maps.vertex, maps.normal, maps.rgba, maps.intensity, maps.gray}, push,
+    s.dispatch_2d(kernel_,
+                  {maps.depth, maps.vertex, maps.normal, maps.rgba, maps.intensity, maps.gray, volume.brick_flags()}, push,
                   static_cast<std::uint32_t>(maps.intrinsics.width),
                   static_cast<std::uint32_t>(maps.intrinsics.height));
     s.barrier();

@@ -42,7 +42,8 @@ RaycastImages read_back(engine::Context& context, const RaycastMaps& maps);
 
 class Raycaster {
  public:
-  explicit Raycaster(engine::Context& context);
+  // skip_empty_bricks = false marches every brick (the benchmark's baseline).
+  explicit Raycaster(engine::Context& context, bool skip_empty_bricks = true);
   // Records one ray cast (timing scope "raycast").
   void record(engine::Stream& stream, const TsdfVolume& volume, const RaycastMaps& maps,
               const Pose& world_from_camera, ViewRange range = {}) const;

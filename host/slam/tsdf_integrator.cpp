@@ -24,6 +24,7 @@ TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intri
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer},
                            sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
+      occupancy_(context, {&shaders::fusion_brick_occupancy, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 8, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
@@ -46,6 +47,8 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   s.time("integrate", [&] {
     // Without a mask any buffer may stand in for it: the shader does not read it (flags bit 0).
     s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list}, push, list, 4);
+    s.barrier();
+    s.dispatch_indirect(occupancy_, {list, volume.brick_flags()}, push, list, 4);
     s.barrier();
   });
 }

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host/slam/tsdf_volume.h"
+
 namespace slamm::reference {
 namespace {
 
@@ -127,6 +129,7 @@ RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& wor
   const glm::vec3 origin(origin_e.x(), origin_e.y(), origin_e.z());
   const float mu_voxels = static_cast<float>(grid.truncation) / voxel;
   const Sampler sampler{grid};
+  const std::vector<std::uint32_t> flags = brick_flags(grid);
   for (int py = 0; py < h; ++py) {
     for (int px = 0; px < w; ++px) {
       const Eigen::Vector3f ray_c((static_cast<float>(px) - k.cx) / k.fx, (static_cast<float>(py) - k.cy) / k.fy, 1.0f);
@@ -143,6 +146,22 @@ RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& wor
       bool have_prev = false;
       while (t < t_end) {
         const glm::vec3 pos = origin + t * dir;
+        const glm::ivec3 cell(glm::floor(pos));
+        if (cell.x >= 0 && cell.y >= 0 && cell.z >= 0 && cell.x < grid.n && cell.y < grid.n && cell.z < grid.n) {
+          const glm::ivec3 brick = cell / 8;
+          const int bricks = grid.n / 8;
+          if (flags[static_cast<std::size_t>((brick.z * bricks + brick.y) * bricks + brick.x)] == 0u) {
+            const glm::vec3 corner(brick * 8);
+            const glm::vec3 ta = (corner - origin) / dir, tb = (corner + 8.0f - origin) / dir;
+            const glm::vec3 far_side = glm::max(ta, tb);
+            const float exit_t = std::min(std::min(far_side.x, far_side.y), far_side.z);
+            t_prev = std::max(exit_t, t);
+            f_prev = 1.0f;
+            have_prev = true;
+            t = t_prev + 0.01f * per_voxel;
+            continue;
+          }
+        }
         const float coarse = sampler.nearest(pos);
         if (coarse < 1.0f) {
           const auto [value, observed] = sampler.trilinear(pos);

@@ -63,9 +63,32 @@ TsdfVolume::TsdfVolume(engine::Context& context, const TsdfVolumeConfig& config)
     : config_(config),
       voxels_(make_voxels(context, config)),
       brick_list_(context, (static_cast<std::uint64_t>(bricks()) + 4) * 4, engine::MemoryIntent::DeviceLocal,
-                  "tsdf brick list") {}
+                  "tsdf brick list"),
+      brick_flags_(context, static_cast<std::uint64_t>(bricks()) * 4, engine::MemoryIntent::DeviceLocal,
+                   "tsdf brick flags") {}
 
-void TsdfVolume::clear(engine::Stream& stream) const { stream.fill(voxels_, 0u); }
+void TsdfVolume::clear(engine::Stream& stream) const {
+  stream.fill(voxels_, 0u);
+  stream.fill(brick_flags_, 0u);
+}
+
+std::vector<std::uint32_t> brick_flags(const TsdfGrid& grid) {
+  const int b = grid.n / 8;
+  std::vector<std::uint32_t> flags(static_cast<std::size_t>(b) * static_cast<std::size_t>(b) * static_cast<std::size_t>(b), 0u);
+  for (int z = 0; z < grid.n; ++z) {
+    for (int y = 0; y < grid.n; ++y) {
+      for (int x = 0; x < grid.n; ++x) {
+        const std::size_t i = grid.index(x, y, z);
+        if (grid.weight[i] > 0 && grid.tsdf[i] < 1.0f) {
+          flags[(static_cast<std::size_t>(z / 8) * static_cast<std::size_t>(b) + static_cast<std::size_t>(y / 8)) *
+                    static_cast<std::size_t>(b) +
+                static_cast<std::size_t>(x / 8)] = 1u;
+        }
+      }
+    }
+  }
+  return flags;
+}
 
 TsdfGrid TsdfVolume::download(engine::Context& context) const {
   const int n = config_.resolution;
@@ -102,6 +125,8 @@ void TsdfVolume::upload(engine::Context& context, const TsdfGrid& grid) const {
     }
   }
   engine::upload<glm::uvec2>(context, voxels_, raw);
+  const auto flags = slamm::brick_flags(grid);
+  engine::upload<std::uint32_t>(context, brick_flags_, flags);
 }
 
 std::uint32_t TsdfVolume::kept_bricks(engine::Context& context) const {

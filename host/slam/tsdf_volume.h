@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "engine/buffer.h"
 #include "engine/context.h"
@@ -39,6 +40,9 @@ class TsdfVolume {
   }
   const engine::Buffer& voxels() const noexcept { return voxels_; }
   const engine::Buffer& brick_list() const noexcept { return brick_list_; }
+  // One uint per brick: 1 when it holds a surface (an observed voxel with tsdf < 1). Fusion
+  // keeps it up to date for the bricks it touches; ray casting skips bricks at 0.
+  const engine::Buffer& brick_flags() const noexcept { return brick_flags_; }
 
   // Every voxel back to "never observed".
   void clear(engine::Stream& stream) const;
@@ -52,9 +56,13 @@ class TsdfVolume {
   TsdfVolumeConfig config_;
   engine::Buffer voxels_;
   engine::Buffer brick_list_;  // [count, gx, gy, gz, brick ids...]
+  engine::Buffer brick_flags_;
 };
 
 // Brick-major voxel index (mirrors voxel_index() in tsdf_voxel.glsl).
 std::size_t voxel_index(int x, int y, int z, int n);
+
+// Per brick (x fastest), whether it holds an observed voxel with tsdf < 1 (as the GPU keeps it).
+std::vector<std::uint32_t> brick_flags(const TsdfGrid& grid);
 
 }  // namespace slamm

@@ -5,6 +5,8 @@
 // observed voxels, refine it by linear interpolation, and shade. Outputs (camera frame of the
 // virtual camera): depth, vertex, normal (normalised central-difference gradient, facing the
 // camera), colour, intensity, and the Phong-shaded "virtual gray". Misses write zeros.
+// Bricks that hold no surface (brick flags, kept by fusion) are crossed in one leap: the ray
+// resumes where it leaves the brick, with the tsdf there taken as free space (+1).
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_sample.glsl"
@@ -16,6 +18,8 @@ layout(std430, binding = 2) writeonly buffer Normal { vec4 normal[]; };
 layout(std430, binding = 3) writeonly buffer Colour { uint rgba[]; };
 layout(std430, binding = 4) writeonly buffer Intensity { float intensity[]; };
 layout(std430, binding = 5) writeonly buffer Gray { float gray[]; };
+layout(std430, binding = 6) readonly buffer Flags { uint flags[]; };
+layout(constant_id = 3) const bool kSkipEmptyBricks = true;
 
 void write_miss(uint i) {
   depth[i] = 0.0;
@@ -59,8 +63,24 @@ void main() {
   float f_prev = 1.0;
   bool have_prev = false;
   float t_hit = -1.0;
+  const uint bricks = p.n / SLAMM_BRICK;
   while (t < t_end) {
     const vec3 pos = origin + t * dir;
+    const ivec3 cell = ivec3(floor(pos));
+    if (kSkipEmptyBricks && all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)))) {
+      const uvec3 b = uvec3(cell) / SLAMM_BRICK;
+      if (flags[(b.z * bricks + b.y) * bricks + b.x] == 0u) {
+        const vec3 lo = vec3(b * SLAMM_BRICK);
+        const vec3 ta = (lo - origin) / dir, tb = (lo + float(SLAMM_BRICK) - origin) / dir;
+        const vec3 far_side = max(ta, tb);
+        const float exit_t = min(min(far_side.x, far_side.y), far_side.z);
+        t_prev = max(exit_t, t);
+        f_prev = 1.0;
+        have_prev = true;
+        t = t_prev + 0.01 * per_voxel;  // just inside the next brick
+        continue;
+      }
+    }
     const float coarse = tsdf_nearest(volume, pos, p.n);
     if (coarse < 1.0) {
       const vec2 s = tsdf_trilinear(volume, pos, p.n);

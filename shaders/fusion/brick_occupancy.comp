@@ -1,0 +1,26 @@
+#version 460
+// After fusion, for every brick the frame touched (the culled list), whether it holds a
+// surface: any observed voxel with tsdf < 1. Ray casting leaps over bricks without one.
+#extension GL_GOOGLE_include_directive : require
+#include "slamm_workgroup.glsl"
+#include "tsdf_voxel.glsl"
+
+layout(push_constant) uniform PushBlock { TsdfViewPush p; };
+layout(std430, binding = 0) readonly buffer List { uint list[]; };
+layout(std430, binding = 1) writeonly buffer Flags { uint flags[]; };
+
+shared uint occupied;
+
+void main() {
+  const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  if (group >= list[0]) return;  // uniform across the workgroup
+  const uint id = list[4 + group];
+  if (gl_LocalInvocationIndex == 0) occupied = 0u;
+  barrier();
+  Voxels volume = Voxels(p.voxels);
+  const uvec2 voxel = volume.v[id * SLAMM_BRICK_VOXELS + gl_LocalInvocationIndex];
+  const vec2 fw = unpackHalf2x16(voxel.x);
+  if (fw.y > 0.0 && fw.x < 1.0) atomicOr(occupied, 1u);
+  barrier();
+  if (gl_LocalInvocationIndex == 0) flags[id] = occupied;
+}
