@@ -1,6 +1,7 @@
-// `slamm bench`: GPU time of every preprocess operator at 640x480, over >= 20 runs after
-// warm-up, from the engine's timestamp queries. Prints median/min/max per operator;
-// --json FILE writes the same numbers.
+// `slamm bench`: GPU time of every operator at 640x480 - preprocessing, and fusion, ray casting
+// (with and without brick leaps) and one tracking iteration at each TSDF resolution - over
+// >= 20 runs after warm-up, from the engine's timestamp queries. Prints median/min/max per
+// operator; --json FILE writes the same numbers.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -15,7 +16,11 @@
 #include "host/core/stats.h"
 #include "host/io/atomic_file.h"
 #include "host/io/frame_folder.h"
+#include "host/slam/icp_tracker.h"
 #include "host/slam/preprocessor.h"
+#include "host/slam/raycaster.h"
+#include "host/slam/tsdf_integrator.h"
+#include "host/slam/tsdf_volume.h"
 #include "host/slam/synthetic_frame.h"
 
 namespace slamm::app {
@@ -26,6 +31,37 @@ struct Options {
   int warmup = 5;
   std::optional<std::filesystem::path> dataset;
   std::optional<std::filesystem::path> json;
+  std::vector<int> resolutions{256, 512};
+};
+
+// Per operator, the GPU ms of each measured run; scopes of one name within a run (one per
+// pyramid level, say) are summed.
+class Samples {
+ public:
+  // Records `record` into a fresh submission warmup + runs times; keeps the measured runs'
+  // timings under `prefix` + scope name, and their sum under `total` when given.
+  template <class Record>
+  void measure(engine::Stream& s, const Options& o, const std::string& suffix, const std::string& total, Record&& record) {
+    for (int run = 0; run < o.warmup + o.runs; ++run) {
+      s.begin();
+      record(s);
+      s.submit_and_wait();
+      if (run < o.warmup) continue;
+      std::map<std::string, double> per_run;
+      double sum = 0;
+      for (const auto& t : s.timings()) {
+        per_run[t.name + suffix] += t.ms;
+        sum += t.ms;
+      }
+      if (!total.empty()) per_run[total] = sum;
+      for (const auto& [name, ms] : per_run) values_[name].push_back(ms);
+    }
+  }
+  const std::map<std::string, std::vector<double>>& values() const { return values_; }
+  std::vector<double>& values_for(const std::string& name) { return values_[name]; }
+
+ private:
+  std::map<std::string, std::vector<double>> values_;
 };
 
 void run(const Options& o) {
@@ -52,24 +88,46 @@ void run(const Options& o) {
   Preprocessor pre(context, k);
   engine::Stream stream(context);
   pre.upload(depth, rgba);
-  // Per operator, the GPU ms of each measured run (scopes of one name, e.g. one per pyramid
-  // level, are summed within a run).
-  std::map<std::string, std::vector<double>> samples;
-  for (int run = 0; run < o.warmup + o.runs; ++run) {
-    stream.begin();
-    pre.record(stream);
-    stream.submit_and_wait();
-    if (run < o.warmup) continue;
-    std::map<std::string, double> per_run;
-    double total = 0;
-    for (const auto& t : stream.timings()) {
-      per_run[t.name] += t.ms;
-      total += t.ms;
-    }
-    per_run["preprocess_total"] = total;
-    for (const auto& [name, ms] : per_run) samples[name].push_back(ms);
-  }
+  Samples samples;
+  samples.measure(stream, o, "", "preprocess_total", [&](engine::Stream& s) { pre.record(s); });
 
+  // The TSDF operators at each resolution, on a 3 m cube 0.2-3.2 m in front of the camera
+  // holding this frame fused once (so that ray casting and tracking see a surface).
+  const TsdfIntegrator integrator(context, k);
+  const Raycaster raycaster(context), raycaster_every_brick(context, false);
+  const IcpTracker tracker(context, k);
+  for (const int n : o.resolutions) {
+    const std::string tag = fmt::format("_{}", n);
+    TsdfVolume volume(context, {n, 3.0, Pose(Eigen::Translation3d(-1.5, -1.5, 0.2)), 5.0, 100.0f});
+    stream.begin();
+    volume.clear(stream);
+    stream.barrier();
+    integrator.record(stream, volume, pre.raw_metres(), pre.rgba(), nullptr, Pose::Identity());
+    stream.submit_and_wait();
+    samples.measure(stream, o, tag, "", [&](engine::Stream& s) {
+      integrator.record(s, volume, pre.raw_metres(), pre.rgba(), nullptr, Pose::Identity());
+    });
+    std::vector<RaycastMaps> maps;
+    for (int l = 0; l < 3; ++l) maps.emplace_back(context, k.level(l));
+    samples.measure(stream, o, tag, "", [&](engine::Stream& s) {
+      raycaster.record(s, volume, maps[0], Pose::Identity());
+    });
+    samples.measure(stream, o, tag + "_every_brick", "", [&](engine::Stream& s) {
+      raycaster_every_brick.record(s, volume, maps[0], Pose::Identity());
+    });
+    samples.measure(stream, o, tag + "_3_levels", "", [&](engine::Stream& s) {
+      for (const auto& m : maps) raycaster.record(s, volume, m, Pose::Identity());
+    });
+    // One Gauss-Newton iteration of E at level 0 (a frame takes up to 10 + 5 + 4).
+    const auto& l0 = pre.level(0);
+    const TrackingLevel live{&l0.vertex, &l0.normal, &l0.intensity, l0.intrinsics};
+    const TrackingLevel ref{&maps[0].vertex, &maps[0].normal, &maps[0].intensity, maps[0].intrinsics};
+    for (int run = 0; run < o.warmup + o.runs; ++run) {
+      double ms = 0;
+      tracker.reduce(stream, live, ref, 0, Pose::Identity(), &ms);
+      if (run >= o.warmup) samples.values_for("track_iteration_L0" + tag).push_back(ms);
+    }
+  }
   nlohmann::json report;
   report["device"] = context.info().name;
   report["input"] = source;
@@ -80,7 +138,7 @@ void run(const Options& o) {
   fmt::print("slamm bench: preprocess on {} ({}x{}), {} runs after {} warm-up, device: {}\n", source,
              k.width, k.height, o.runs, o.warmup, context.info().name);
   fmt::print("{:<20} {:>10} {:>10} {:>10}\n", "operator (GPU ms)", "median", "min", "max");
-  for (const auto& [name, values] : samples) {
+  for (const auto& [name, values] : samples.values()) {
     const Summary s = summarize(values);
     fmt::print("{:<20} {:>10.3f} {:>10.3f} {:>10.3f}\n", name, s.median, s.min, s.max);
     report["operators"][name] = {{"median_ms", s.median}, {"min_ms", s.min}, {"max_ms", s.max},
@@ -101,6 +159,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--warmup", o->warmup, "Unmeasured warm-up runs")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--dataset", o->dataset, "Use the first frame of this frame-folder data set");
   cmd->add_option("--json", o->json, "Also write the numbers to this JSON file");
+  cmd->add_option("--resolutions", o->resolutions, "TSDF resolutions to measure fusion, ray casting and tracking at")
+      ->capture_default_str()
+      ->delimiter(',');
   cmd->callback([o] { run(*o); });
 }
 

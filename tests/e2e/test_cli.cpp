@@ -141,14 +141,15 @@ TEST(Cli, EmptyFolderIsNamed) {
 TEST(Cli, BenchReportsEveryOperator) {
   const TempDir out;
   const auto json_path = out.path() / "bench.json";
-  const auto r = run_slamm("bench --runs 20 --warmup 1 --json '" + json_path.string() + "'");
+  const auto r = run_slamm("bench --runs 20 --warmup 1 --resolutions 64 --json '" + json_path.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in(json_path);
   const auto report = nlohmann::json::parse(in);
   EXPECT_EQ(report["runs"], 20);
   EXPECT_EQ(report["width"], 640);
   for (const char* op : {"depth_to_metres", "bilateral", "intensity", "pyramid_down", "vertex_map", "normal_map",
-                         "preprocess_total"}) {
+                         "preprocess_total", "integrate_cull_64", "integrate_64", "raycast_64", "raycast_64_every_brick",
+                         "raycast_64_3_levels", "track_iteration_L0_64"}) {
     ASSERT_TRUE(report["operators"].contains(op)) << op;
     const auto& s = report["operators"][op];
     EXPECT_EQ(s["count"], 20) << op;
