@@ -25,8 +25,12 @@ node=()
 command -v node >/dev/null 2>&1 || node+=(nodejs)
 command -v npm >/dev/null 2>&1 || node+=(npm)
 
+# Peers for the comparisons under tests/peers/ (not needed to build or test): --peers.
+peers=()
+[ "${1:-}" = "--peers" ] && peers+=(python3-open3d python3-numpy)
+
 $SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${build[@]}" "${vulkan[@]}" "${libs[@]}" "${node[@]}"
+$SUDO apt-get install -y -q --no-install-recommends "${build[@]}" "${vulkan[@]}" "${libs[@]}" "${node[@]}" "${peers[@]}"
 
 # The validator lives in the repository's tools/node_modules (not global) so that tests find it
 # at a fixed path and a second run is a no-op.

@@ -135,6 +135,8 @@ void run_fuse(const FuseOptions& o) {
   metrics["device"] = context.info().name;
   metrics["resolution"] = o.resolution;
   metrics["volume_side_m"] = config.volume.side;
+  const Eigen::Vector3d origin = config.volume.world_from_volume.translation();
+  metrics["volume_origin_m"] = {origin.x(), origin.y(), origin.z()};
   metrics["mesh_triangles"] = mesh.indices.size() / 3;
   metrics["ms"] = {{"preprocess", summary_json(preprocess_ms)}, {"track", summary_json(track_ms)},
                    {"integrate", summary_json(integrate_ms)},   {"raycast", summary_json(raycast_ms)},
