@@ -15,17 +15,10 @@
 namespace slamm {
 namespace {
 
+using test::expect_one_line_error;
 using test::run_slamm;
 using test::TempDir;
 
-// A one-line error that names `needle`, with a non-zero exit.
-void expect_one_line_error(const test::CliResult& r, const std::string& needle) {
-  EXPECT_NE(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.status, -1) << "crashed: " << r.err;
-  EXPECT_EQ(r.err_lines(), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("slamm: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
-}
 
 // A tiny valid frame-folder data set that each bad-input test then breaks in one way.
 struct TinyDataSet {

@@ -16,15 +16,10 @@
 namespace slamm {
 namespace {
 
+using test::expect_one_line_error;
 using test::run_slamm;
 using test::TempDir;
 
-void expect_one_line_error(const test::CliResult& r, const std::string& needle) {
-  EXPECT_NE(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.status, -1) << "crashed: " << r.err;
-  EXPECT_EQ(r.err_lines(), 1) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
-}
 
 nlohmann::json read_json(const std::filesystem::path& p) {
   std::ifstream in(p);

@@ -1,5 +1,6 @@
 #include "tests/support/cli.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -23,6 +24,14 @@ std::string slurp(const std::filesystem::path& p) {
 
 int CliResult::err_lines() const {
   return static_cast<int>(std::count(err.begin(), err.end(), '\n'));
+}
+
+void expect_one_line_error(const CliResult& r, const std::string& needle) {
+  EXPECT_NE(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.status, -1) << "crashed: " << r.err;
+  EXPECT_EQ(r.err_lines(), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("slamm: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
 }
 
 CliResult run_slamm(const std::string& args, const std::string& env) {

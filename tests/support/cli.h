@@ -16,4 +16,8 @@ struct CliResult {
 // `env` is prepended as shell assignments ("SLAMM_DEVICE=foo"); args are passed verbatim to sh.
 CliResult run_slamm(const std::string& args, const std::string& env = "");
 
+// The CLI's error contract: a non-zero exit (not a crash), exactly one line on stderr,
+// "slamm: error: ..." naming `needle`.
+void expect_one_line_error(const CliResult& r, const std::string& needle);
+
 }  // namespace slamm::test
