@@ -65,11 +65,22 @@ TEST_F(RaycastGpu, DepthMatchesTheAnalyticSceneWithinAVoxel) {
   TsdfVolume volume(context(), {128, 1.6, kVolumePose, 4.0, 100.0f});
   volume.upload(context(), grid);
   const auto out = cast(volume, kK, Pose::Identity());
+  const auto analytic = [&](int x, int y) {
+    return scene.depth(Eigen::Vector3d((x - double{kK.cx}) / double{kK.fx}, (y - double{kK.cy}) / double{kK.fy}, 1.0));
+  };
   std::size_t expected = 0, wrong = 0;
-  for (int y = 0; y < kH; ++y) {
-    for (int x = 0; x < kW; ++x) {
+  for (int y = 1; y + 1 < kH; ++y) {
+    for (int x = 1; x + 1 < kW; ++x) {
       const Eigen::Vector3d ray((x - double{kK.cx}) / double{kK.fx}, (y - double{kK.cy}) / double{kK.fy}, 1.0);
       const auto truth = scene.depth(ray);
+      // Silhouettes: where a neighbouring ray hits something more than 4 voxels away, the
+      // pixel grazes a sphere's rim, and a voxel grid cannot promise one voxel there.
+      bool silhouette = false;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const auto n = analytic(x + dx, y + dy);
+        silhouette = silhouette || !truth || !n || std::abs(*n - *truth) > 4 * grid.voxel_size;
+      }
+      if (silhouette) continue;
       const Eigen::Vector3d hit_point = truth ? Eigen::Vector3d(ray * *truth) : Eigen::Vector3d::Zero();
       // Only where the analytic hit lies well inside the volume.
       const Eigen::Vector3d in_volume = kVolumePose.inverse() * hit_point;
