@@ -28,6 +28,8 @@ void add_fuse_command(CLI::App& app) {
   cmd->add_option("--raycast-every", o->raycast_every, "Write OUT/raycast/NNNNNN.png every N frames")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--icp-iterations", o->icp_iterations, "Gauss-Newton iterations per pyramid level, fine to coarse")
+      ->delimiter(',');
   cmd->add_flag("--ground-truth-poses", o->ground_truth_poses,
                 "Fuse at the data set's poses; tracking still runs (from the previous pose) and is logged with -v");
   cmd->callback([o] { run_fuse(*o); });

@@ -70,6 +70,7 @@ void run_fuse(const FuseOptions& o) {
   SceneSlamConfig config;
   config.preprocess.depth_scale = static_cast<float>(dataset->depth_scale());
   if (o.photometric_weight) config.icp.photometric_weight = *o.photometric_weight;
+  if (o.icp_iterations) config.icp.iterations = *o.icp_iterations;
   config.volume = fit_volume(first, k, dataset->depth_scale(), initial, o, config.preprocess);
   SceneSlam slam(context, k, config, initial);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <array>
 #include <optional>
 
 #include "host/io/rgbd_dataset.h"
@@ -20,6 +21,7 @@ struct FuseOptions {
   std::optional<double> depth_scale;
   int raycast_every = 10;             // OUT/raycast/NNNNNN.png every this many frames
   std::optional<float> photometric_weight;  // E's RGB term against its point-to-plane term
+  std::optional<std::array<int, 3>> icp_iterations;  // per level, fine to coarse
   bool ground_truth_poses = false;  // fuse at the data set's poses (tracking still runs and is scored)
 };
 
