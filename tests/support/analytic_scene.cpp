@@ -50,8 +50,11 @@ TsdfGrid analytic_grid(const Scene& scene, int n, double side, const Pose& world
         const std::size_t i = grid.index(x, y, z);
         grid.tsdf[i] = static_cast<float>(std::clamp(d / grid.truncation, -1.0, 1.0));
         grid.weight[i] = 1.0f;
-        // A smooth texture (period ~13 cm) so intensity has gradients everywhere.
-        const double shade = 0.5 + 0.35 * std::sin(p.x() * 48.0) * std::cos(p.z() * 41.0);
+        // A smooth texture so intensity has gradients everywhere. Not periodic: sin(48x)cos(41z)
+        // alone repeats under a shift of (pi/48, pi/41), and a floor-only view then has a second,
+        // aliased photometric minimum 10 cm away (a seed found it); the second wave breaks that.
+        const double shade = 0.5 + 0.2 * std::sin(p.x() * 48.0) * std::cos(p.z() * 41.0) +
+                             0.15 * std::sin(13.7 * p.x() - 21.3 * p.z() + 1.1 * p.y() + 0.4);
         const auto v = static_cast<std::uint32_t>(std::lround(255.0 * shade));
         grid.rgba[i] = 0xff000000u | v | (v << 8) | ((255u - v) << 16);
       }
