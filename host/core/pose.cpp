@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace slamm {
 
@@ -62,6 +63,8 @@ double rotation_angle(const Pose& pose) {
   const double c = std::clamp((pose.linear().trace() - 1.0) * 0.5, -1.0, 1.0);
   return std::acos(c);
 }
+
+double rotation_degrees(const Pose& pose) { return rotation_angle(pose) * 180.0 / std::numbers::pi; }
 
 glm::mat4 to_glm(const Pose& pose) {
   glm::mat4 out(1.0f);

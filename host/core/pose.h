@@ -23,8 +23,9 @@ Pose orthonormalized(const Eigen::Matrix4d& m);
 // Exponential map of a twist (v, w) - translation first, rotation second - to a pose.
 Pose exp_se3(const Vector6d& twist);
 
-// Rotation angle of a pose in radians, in [0, pi].
+// Rotation angle of a pose in radians, in [0, pi], and in degrees.
 double rotation_angle(const Pose& pose);
+double rotation_degrees(const Pose& pose);
 
 // Column-major float matrix for shaders (GLSL mat4 layout).
 glm::mat4 to_glm(const Pose& pose);

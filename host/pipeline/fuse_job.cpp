@@ -75,7 +75,6 @@ void run_fuse(const FuseOptions& o) {
   SceneSlam slam(context, k, config, initial);
 
   std::vector<io::StampedPose> trajectory;
-  std::vector<Pose> estimate;
   std::vector<std::optional<Pose>> truth;
   std::vector<double> preprocess_ms, track_ms, integrate_ms, raycast_ms, frame_ms;
   std::size_t failures = 0;
@@ -90,20 +89,19 @@ void run_fuse(const FuseOptions& o) {
         slam.process_frame(frame.depth, frame.rgba, o.ground_truth_poses ? &*frame.ground_truth : nullptr);
     if (frame.ground_truth && i > 0 && truth.back()) {
       const Pose gt_step = truth.back()->inverse() * *frame.ground_truth;
-      const Pose est_step = estimate.back().inverse() * r.world_from_camera;
+      const Pose est_step = trajectory.back().pose.inverse() * r.world_from_camera;
       spdlog::debug("frame {}: ground-truth step {:.4f} m {:.3f} deg, estimated step {:.4f} m {:.3f} deg", frame.id,
-                    gt_step.translation().norm(), Eigen::AngleAxisd(gt_step.rotation()).angle() * 57.29577951308232,
-                    est_step.translation().norm(), Eigen::AngleAxisd(est_step.rotation()).angle() * 57.29577951308232);
+                    gt_step.translation().norm(), rotation_degrees(gt_step), est_step.translation().norm(),
+                    rotation_degrees(est_step));
     }
     if (frame.ground_truth) {
       const Pose error = frame.ground_truth->inverse() * r.tracked_pose;
       spdlog::debug("frame {}: {} inliers {:.2f} iterations {} error {:.4f} m {:.2f} deg", frame.id,
                     r.tracked ? "tracked" : r.failure, r.inlier_ratio, r.iterations, error.translation().norm(),
-                    Eigen::AngleAxisd(error.rotation()).angle() * 57.29577951308232);
+                    rotation_degrees(error));
     }
     if (i > 0 && !r.tracked) ++failures;
     trajectory.push_back({frame.timestamp, r.world_from_camera});
-    estimate.push_back(r.world_from_camera);
     truth.push_back(frame.ground_truth);
     preprocess_ms.push_back(r.preprocess_ms);
     if (i > 0) track_ms.push_back(r.track_ms);
@@ -143,6 +141,8 @@ void run_fuse(const FuseOptions& o) {
                    {"integrate", summary_json(integrate_ms)},   {"raycast", summary_json(raycast_ms)},
                    {"frame_total", summary_json(frame_ms)}};
   if (dataset->has_ground_truth()) {
+    std::vector<Pose> estimate;
+    for (const auto& stamped : trajectory) estimate.push_back(stamped.pose);
     const TrajectoryErrors e = trajectory_errors(estimate, truth);
     metrics["ate_rmse_m"] = e.ate_rmse_m;
     metrics["ate_rmse_aligned_m"] = e.ate_rmse_aligned_m;

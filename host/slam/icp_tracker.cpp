@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "slamm_shaders/registry.h"
 
@@ -23,8 +22,7 @@ std::uint32_t groups(const Intrinsics& k) {
 }  // namespace
 
 IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const IcpParams& params)
-    : context_(context),
-      params_(params),
+    : params_(params),
       kernel_(context, {&shaders::tracking_icp_reduce,
                         std::vector<engine::BindingType>(7, engine::BindingType::StorageBuffer),
                         sizeof(gpu::IcpPush),
@@ -91,7 +89,7 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
   result.rms_error = last.inliers > 0 ? std::sqrt(last.error / last.inliers) : 0;
   const Pose estimate = world_from_ref * ref_from_live;
   const Pose jump = guess.inverse() * estimate;
-  const double jump_deg = rotation_angle(jump) * 180.0 / std::numbers::pi;
+  const double jump_deg = rotation_degrees(jump);
   if (result.inlier_ratio < params_.min_inlier_ratio) {
     result.failure = fmt::format("only {:.1f} % of pixels are inliers", 100 * result.inlier_ratio);
   } else if (last.min_eigenvalue_per_inlier() < params_.min_eigenvalue) {

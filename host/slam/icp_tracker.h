@@ -51,7 +51,6 @@ class IcpTracker {
   const IcpParams& params() const noexcept { return params_; }
 
  private:
-  engine::Context& context_;
   IcpParams params_;
   engine::Kernel kernel_;
   engine::Buffer partials_;

@@ -17,8 +17,7 @@ double sum_ms(const engine::Stream& s, std::string_view prefix) {
 
 SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
                      const Pose& initial)
-    : context_(context),
-      config_(config),
+    : config_(config),
       preprocessor_(context, intrinsics, config.preprocess),
       volume_(context, config.volume),
       integrator_(context, intrinsics),
@@ -53,6 +52,7 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
                                      const Pose* known_pose) {
   const auto start = std::chrono::steady_clock::now();
   FrameReport report;
+  report.tracked_pose = pose_;  // what E starts from; it stays when there is no model yet
 
   preprocessor_.upload(depth, rgba);
   stream_.begin();
@@ -89,7 +89,6 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
     ++fused_;
   }
   report.world_from_camera = pose_;
-  if (!known_pose && fused_ <= 1) report.tracked_pose = pose_;
   ++frames_;
   report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return report;

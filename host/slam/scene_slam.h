@@ -59,7 +59,6 @@ class SceneSlam {
   TrackingPyramid reference_pyramid() const;
   TrackingPyramid live_pyramid() const;
 
-  engine::Context& context_;
   SceneSlamConfig config_;
   Preprocessor preprocessor_;
   TsdfVolume volume_;
