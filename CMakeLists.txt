@@ -26,6 +26,7 @@ set(SLAMM_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PAT
 
 add_subdirectory(engine)
 add_subdirectory(shaders)
+add_subdirectory(robot)
 add_subdirectory(host)
 
 if(SLAMM_BUILD_TESTS)
