@@ -15,6 +15,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 # tinygltf writes the .glb exports; Debian ships it as a shared library, so no translation unit
 # may define TINYGLTF_IMPLEMENTATION.
 find_package(TinyGLTF REQUIRED)
+# MuJoCo simulates the table-top world (robot/sim). Its package config names the libqhull_r
+# headers and calls find_dependency(OpenGL), so libqhull-dev and libgl-dev must be installed
+# beside libmujoco-dev (which does not pull them in). mujoco::mujoco's include dirs are SYSTEM.
+find_package(mujoco 2.2 REQUIRED)
 if(SLAMM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

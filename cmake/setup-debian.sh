@@ -20,6 +20,8 @@ vulkan=(libvulkan-dev vulkan-tools mesa-vulkan-drivers vulkan-validationlayers
 libs=(libopencv-dev libopencv-contrib-dev libpng-dev libeigen3-dev libglm-dev libcli11-dev
       libspdlog-dev libfmt-dev nlohmann-json3-dev libtinygltf-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
+# MuJoCo physics for the simulated world; its CMake config also needs qhull and GL headers.
+libs+=(libmujoco-dev libqhull-dev libgl-dev)
 # Node.js for the Khronos glTF validator (npm package gltf-validator).
 node=()
 command -v node >/dev/null 2>&1 || node+=(nodejs)

@@ -62,3 +62,23 @@ foreach(t test_mesh_export test_fuse_cli)
     SLAMM_NODE="${NODE}"
     SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
 endforeach()
+
+# Not a test: writes the synthetic sequence for reproducing tracking problems by hand.
+add_executable(slamm_write_synthetic tools/write_synthetic.cpp)
+target_link_libraries(slamm_write_synthetic PRIVATE slamm_test_support slamm_warnings)
+# The simulated world (robot/sim): scene description and MuJoCo physics.
+slamm_test(test_scene_description "unit" robot/test_scene_description.cpp)
+slamm_test(test_physics "unit" robot/test_physics.cpp)
+slamm_test(test_shape_geometry "unit" robot/test_shape_geometry.cpp)
+foreach(t test_scene_description test_physics test_shape_geometry)
+  target_link_libraries(${t} PRIVATE slamm_sim)
+endforeach()
+target_compile_definitions(test_scene_description PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Robot kinematics (robot/kinematics -> slamm_robot): description, FK/DH/Jacobian, IK.
+slamm_test(test_robot_description "unit" robot/test_robot_description.cpp)
+slamm_test(test_robot_kinematics "unit" robot/test_robot_kinematics.cpp)
+slamm_test(test_robot_ik "unit" robot/test_robot_ik.cpp)
+foreach(t test_robot_description test_robot_kinematics test_robot_ik)
+  target_link_libraries(${t} PRIVATE slamm_robot)
+endforeach()
+target_compile_definitions(test_robot_description PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
