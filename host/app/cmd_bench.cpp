@@ -102,10 +102,10 @@ void run(const Options& o) {
     stream.begin();
     volume.clear(stream);
     stream.barrier();
-    integrator.record(stream, volume, pre.raw_metres(), pre.rgba(), nullptr, Pose::Identity());
+    integrator.record(stream, volume, pre.raw_metres(), pre.level(0).normal, pre.rgba(), nullptr, Pose::Identity());
     stream.submit_and_wait();
     samples.measure(stream, o, tag, "", [&](engine::Stream& s) {
-      integrator.record(s, volume, pre.raw_metres(), pre.rgba(), nullptr, Pose::Identity());
+      integrator.record(s, volume, pre.raw_metres(), pre.level(0).normal, pre.rgba(), nullptr, Pose::Identity());
     });
     std::vector<RaycastMaps> maps;
     for (int l = 0; l < 3; ++l) maps.emplace_back(context, k.level(l));

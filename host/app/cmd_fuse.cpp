@@ -30,6 +30,8 @@ void add_fuse_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--icp-iterations", o->icp_iterations, "Gauss-Newton iterations per pyramid level, fine to coarse")
       ->delimiter(',');
+  cmd->add_option("--truncation", o->truncation_voxels, "TSDF truncation distance mu in voxels")
+      ->check(CLI::Range(1.0, 64.0));
   cmd->add_flag("--ground-truth-poses", o->ground_truth_poses,
                 "Fuse at the data set's poses; tracking still runs (from the previous pose) and is logged with -v");
   cmd->callback([o] { run_fuse(*o); });

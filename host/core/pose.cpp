@@ -59,9 +59,12 @@ Pose exp_se3(const Vector6d& twist) {
   return p;
 }
 
+// atan2 of sin and cos rather than acos of the trace: acos loses all precision at small
+// angles, and on slightly non-orthonormal data (7-Scenes poses) the clamped trace reads 0.
 double rotation_angle(const Pose& pose) {
-  const double c = std::clamp((pose.linear().trace() - 1.0) * 0.5, -1.0, 1.0);
-  return std::acos(c);
+  const Eigen::Matrix3d r = pose.linear();
+  const Eigen::Vector3d axis(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
+  return std::atan2(0.5 * axis.norm(), 0.5 * (r.trace() - 1.0));
 }
 
 double rotation_degrees(const Pose& pose) { return rotation_angle(pose) * 180.0 / std::numbers::pi; }

@@ -72,6 +72,7 @@ void run_fuse(const FuseOptions& o) {
   if (o.photometric_weight) config.icp.photometric_weight = *o.photometric_weight;
   if (o.icp_iterations) config.icp.iterations = *o.icp_iterations;
   config.volume = fit_volume(first, k, dataset->depth_scale(), initial, o, config.preprocess);
+  if (o.truncation_voxels) config.volume.truncation_voxels = *o.truncation_voxels;
   SceneSlam slam(context, k, config, initial);
 
   std::vector<io::StampedPose> trajectory;
@@ -96,9 +97,10 @@ void run_fuse(const FuseOptions& o) {
     }
     if (frame.ground_truth) {
       const Pose error = frame.ground_truth->inverse() * r.tracked_pose;
-      spdlog::debug("frame {}: {} inliers {:.2f} iterations {} error {:.4f} m {:.2f} deg", frame.id,
-                    r.tracked ? "tracked" : r.failure, r.inlier_ratio, r.iterations, error.translation().norm(),
-                    rotation_degrees(error));
+      const Eigen::Vector3d t = error.translation() * 1000.0;
+      spdlog::debug("frame {}: {} inliers {:.2f} iterations {} error {:.4f} m {:.2f} deg (camera frame {:.1f} {:.1f} {:.1f} mm)",
+                    frame.id, r.tracked ? "tracked" : r.failure, r.inlier_ratio, r.iterations,
+                    error.translation().norm(), rotation_degrees(error), t.x(), t.y(), t.z());
     }
     if (i > 0 && !r.tracked) ++failures;
     trajectory.push_back({frame.timestamp, r.world_from_camera});

@@ -76,9 +76,10 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
         return result;
       }
       ref_from_live = exp_se3(*xi) * ref_from_live;
-      spdlog::trace("icp level {} iteration {}: {:.0f} inliers, rms {:.3f}, step {:.5f} m {:.4f} rad", level, it,
-                    system.inliers, std::sqrt(system.error / std::max(1.0, system.inliers)), xi->head<3>().norm(),
-                    xi->tail<3>().norm());
+      spdlog::trace("icp level {} iteration {}: {:.0f} inliers, rms {:.3f}, step {:.5f} m {:.4f} rad, "
+                    "min eigenvalue per inlier {:.3g}", level, it, system.inliers,
+                    std::sqrt(system.error / std::max(1.0, system.inliers)), xi->head<3>().norm(),
+                    xi->tail<3>().norm(), system.min_eigenvalue_per_inlier());
       last = system;
       // Converged: the step is below a micrometre and a microradian.
       if (xi->head<3>().norm() < 1e-6 && xi->tail<3>().norm() < 1e-6) break;

@@ -22,13 +22,13 @@ TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intri
       tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
-      integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer},
+      integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
                            sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       occupancy_(context, {&shaders::fusion_brick_occupancy, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 8, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
-                            const engine::Buffer& rgba, const engine::Buffer* mask,
+                            const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask,
                             const Pose& world_from_camera, ViewRange range) const {
   auto push = make_view_push(volume, intrinsics_, world_from_camera, range);
   push.flags = mask ? 1u : 0u;
@@ -46,7 +46,7 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   });
   s.time("integrate", [&] {
     // Without a mask any buffer may stand in for it: the shader does not read it (flags bit 0).
-    s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list}, push, list, 4);
+    s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list, normal}, push, list, 4);
     s.barrier();
     s.dispatch_indirect(occupancy_, {list, volume.brick_flags()}, push, list, 4);
     s.barrier();

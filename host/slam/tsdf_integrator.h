@@ -1,6 +1,7 @@
 // F: fuses one RGB-D frame into a TsdfVolume on the GPU (shaders/fusion/*.comp): depth tiles,
 // brick culling, indirect dispatch over the kept bricks. Depth is the unfiltered metric depth
-// (Preprocessor::raw_metres()); colour RGBA8; an optional mask (one uint per pixel, non-zero =
+// (Preprocessor::raw_metres()); normals the live level-0 normal map (camera frame, w = 1 valid),
+// which turns the projective distance into a distance along the surface normal; colour RGBA8; an optional mask (one uint per pixel, non-zero =
 // may contribute) restricts fusion to an object's pixels.
 #pragma once
 
@@ -22,7 +23,7 @@ class TsdfIntegrator {
 
   // Records fusion into `volume` (timing scopes "integrate_cull" and "integrate").
   void record(engine::Stream& stream, const TsdfVolume& volume, const engine::Buffer& depth,
-              const engine::Buffer& rgba, const engine::Buffer* mask, const Pose& world_from_camera,
+              const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask, const Pose& world_from_camera,
               ViewRange range = {}) const;
 
  private:

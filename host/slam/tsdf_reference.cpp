@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "host/slam/tsdf_volume.h"
+#include "tsdf_push.h"
 
 namespace slamm::reference {
 namespace {
@@ -18,9 +19,24 @@ namespace {
 // Storage precision of the GPU volume.
 float as_half(float v) { return glm::unpackHalf1x16(glm::packHalf1x16(v)); }
 
+// Mirrors depth_at in shaders/fusion/integrate.comp: inverse depth interpolated bilinearly at
+// the sub-pixel projection where the four pixels are valid and agree within mu.
+float depth_at(const Image<float>& depth, float u, float v, float nearest, float mu) {
+  const int bx = static_cast<int>(std::floor(u)), by = static_cast<int>(std::floor(v));
+  if (bx < 0 || by < 0 || bx + 1 >= depth.width || by + 1 >= depth.height) return nearest;
+  const float d[4] = {depth.at(bx, by), depth.at(bx + 1, by), depth.at(bx, by + 1), depth.at(bx + 1, by + 1)};
+  const float lo = std::min(std::min(d[0], d[1]), std::min(d[2], d[3]));
+  const float hi = std::max(std::max(d[0], d[1]), std::max(d[2], d[3]));
+  if (lo <= 0.0f || hi - lo >= mu) return nearest;
+  const float fx = u - static_cast<float>(bx), fy = v - static_cast<float>(by);
+  const auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
+  return 1.0f / lerp(lerp(1.0f / d[0], 1.0f / d[1], fx), lerp(1.0f / d[2], 1.0f / d[3], fx), fy);
+}
+
 }  // namespace
 
-void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<std::uint32_t>& rgba,
+void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>& normal,
+               const Image<std::uint32_t>& rgba,
                const Image<std::uint32_t>* mask, const Intrinsics& k, const Pose& world_from_camera,
                const FusionSettings& settings) {
   const Pose camera_from_volume = world_from_camera.inverse() * grid.world_from_volume;
@@ -34,21 +50,27 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<std::uint3
                                  (static_cast<float>(z) + 0.5f) * voxel, 1.0f);
         const Eigen::Vector3f pc = t * pv;
         if (pc.z() <= 0.0f) continue;
-        const int px = static_cast<int>(std::floor(k.fx * pc.x() / pc.z() + k.cx + 0.5f));
-        const int py = static_cast<int>(std::floor(k.fy * pc.y() / pc.z() + k.cy + 0.5f));
+        const float u = k.fx * pc.x() / pc.z() + k.cx, v = k.fy * pc.y() / pc.z() + k.cy;
+        const int px = static_cast<int>(std::floor(u + 0.5f));
+        const int py = static_cast<int>(std::floor(v + 0.5f));
         if (px < 0 || py < 0 || px >= depth.width || py >= depth.height) continue;
-        const float d = depth.at(px, py);
-        if (d <= 0.0f) continue;
+        if (depth.at(px, py) <= 0.0f) continue;
         if (mask && mask->at(px, py) == 0) continue;
-        const float eta = d - pc.z();
-        if (eta < -mu) continue;
+        const float d = depth_at(depth, u, v, depth.at(px, py), mu);
+        const glm::vec4 nv = normal.at(px, py);
+        const float along_normal =
+            nv.w > 0.0f ? std::max(std::abs(nv.x * pc.x() / pc.z() + nv.y * pc.y() / pc.z() + nv.z),
+                                   static_cast<float>(SLAMM_MIN_SDF_COS))
+                        : 1.0f;
+        const float sdf = (d - pc.z()) * along_normal;
+        if (sdf < -mu) continue;
         const std::size_t i = grid.index(x, y, z);
         const float w = grid.weight[i];
         const float f_old = w > 0 ? grid.tsdf[i] : 0.0f;
-        const float f = std::min(1.0f, eta / mu);
+        const float f = std::min(1.0f, sdf / mu);
         grid.tsdf[i] = as_half((f_old * w + f) / (w + 1.0f));
         grid.weight[i] = as_half(std::min(w + 1.0f, settings.max_weight));
-        if (std::abs(eta) < mu) {
+        if (std::abs(sdf) < mu) {
           const glm::vec4 old = glm::unpackUnorm4x8(grid.rgba[i]);
           const float cw = std::round(old.w * 255.0f);
           const glm::vec4 fresh = glm::unpackUnorm4x8(rgba.at(px, py));

@@ -18,7 +18,8 @@ struct FusionSettings {
 };
 
 // F over every voxel (no culling: the reference shows what culling must not change).
-void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<std::uint32_t>& rgba,
+void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>& normal,
+               const Image<std::uint32_t>& rgba,
                const Image<std::uint32_t>* mask, const Intrinsics& k, const Pose& world_from_camera,
                const FusionSettings& settings = {});
 

@@ -58,7 +58,9 @@ Eigen::Vector3d closest_on_simplex(std::vector<Eigen::Vector3d>& w) {
   Eigen::Vector3d best_point = w[0];
   unsigned best_mask = 1;
   for (unsigned mask = 1; mask < (1u << n); ++mask) {
-    std::array<Eigen::Vector3d, 4> p;
+    // Zero-initialised: GCC's -O3 cannot see that mask != 0 always writes p[0].
+    std::array<Eigen::Vector3d, 4> p{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                     Eigen::Vector3d::Zero()};
     int k = 0;
     for (int i = 0; i < n; ++i) {
       if (mask & (1u << i)) p[static_cast<std::size_t>(k++)] = w[static_cast<std::size_t>(i)];

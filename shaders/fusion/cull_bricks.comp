@@ -2,7 +2,7 @@
 // Brick culling for fusion: one invocation per 8^3 brick. A brick is kept when it may hold a
 // voxel that the frame updates - inside the view frustum and not entirely behind the
 // truncation band of the depth it projects onto (free space in front is updated, so it is
-// kept). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids.
+// kept; behind it the band reaches mu / SLAMM_MIN_SDF_COS along the ray). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_index.glsl"
 #include "tsdf_voxel.glsl"
@@ -32,7 +32,8 @@ bool keep(uvec3 brick) {
     lo = min(lo, uv);
     hi = max(hi, uv);
   }
-  if (z_max <= p.near_plane || z_min >= p.far_plane + p.truncation) return false;
+  const float band = p.truncation / SLAMM_MIN_SDF_COS;
+  if (z_max <= p.near_plane || z_min >= p.far_plane + band) return false;
   const vec2 size = vec2(p.image_size);
   if (straddles) {
     lo = vec2(0.0);
@@ -48,7 +49,7 @@ bool keep(uvec3 brick) {
   for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
     for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
       const vec2 range = tiles[ty * tile_count.x + tx];
-      if (range.y > 0.0 && z_min <= range.y + p.truncation) return true;
+      if (range.y > 0.0 && z_min <= range.y + band) return true;
     }
   }
   return false;

@@ -1,8 +1,17 @@
 #version 460
 // F, TSDF fusion (KinectFusion; DESIGN.md section 5): one 8x8x8 workgroup per brick kept by
 // cull_bricks. For each voxel centre p: p_c = T_cv p; if z > 0 and p_c projects (nearest
-// pixel) onto a valid depth d: eta = d - z; if eta >= -mu: f = min(1, eta/mu),
-// F' = (F W + f) / (W + 1), W' = min(W + 1, W_max); colour is averaged only where |eta| < mu,
+// pixel) onto a valid depth: d is read at the exact sub-pixel projection, interpolating inverse
+// depth bilinearly over the four pixels around it (exact for planes: 1/z is affine in the image)
+// when all four are valid and agree within mu, else the nearest pixel's depth. Nearest-pixel
+// depth alone puts +-half a pixel of depth change into eta, which on floors seen at grazing
+// angles is centimetres and fuses as a staircase that biases tracking. eta = d - z, and the
+// signed distance is its component along the pixel's normal n (live normal map, facing the
+// camera): sdf = eta * max(|n . p_c / z|, SLAMM_MIN_SDF_COS), or eta where n is invalid. With the
+// plain eta a floor seen at a grazing angle alpha gets a band only mu * sin(alpha) thick, which
+// misses most voxel centres, so the floor never gets a zero crossing and tracking loses the
+// constraint it gives. If sdf >= -mu: f = min(1, sdf/mu),
+// F' = (F W + f) / (W + 1), W' = min(W + 1, W_max); colour is averaged only where |sdf| < mu,
 // with its own weight. With flags bit 0 set, only pixels whose mask is non-zero contribute.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
@@ -13,6 +22,20 @@ layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
 layout(std430, binding = 1) readonly buffer Colour { uint rgba[]; };
 layout(std430, binding = 2) readonly buffer Mask { uint mask[]; };
 layout(std430, binding = 3) readonly buffer List { uint list[]; };
+layout(std430, binding = 4) readonly buffer Normal { vec4 normal[]; };
+
+// Depth at sub-pixel uv (pixel centres at integer coordinates), see the header comment.
+float depth_at(vec2 uv, float nearest) {
+  const ivec2 b = ivec2(floor(uv));
+  if (b.x < 0 || b.y < 0 || b.x + 1 >= int(p.image_size.x) || b.y + 1 >= int(p.image_size.y)) return nearest;
+  const uint i = uint(b.y) * p.image_size.x + uint(b.x);
+  const vec4 d = vec4(depth[i], depth[i + 1], depth[i + p.image_size.x], depth[i + p.image_size.x + 1]);
+  const float lo = min(min(d.x, d.y), min(d.z, d.w)), hi = max(max(d.x, d.y), max(d.z, d.w));
+  if (lo <= 0.0 || hi - lo >= p.truncation) return nearest;
+  const vec2 f = uv - vec2(b);
+  const vec4 inv = 1.0 / d;
+  return 1.0 / mix(mix(inv.x, inv.y, f.x), mix(inv.z, inv.w, f.x), f.y);
+}
 
 void main() {
   const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
@@ -24,24 +47,27 @@ void main() {
 
   const vec3 pc = transform_point(p.camera_from_volume, (vec3(c) + 0.5) * p.voxel_size);
   if (pc.z <= 0.0) return;
-  const int px = int(floor(p.intrinsics.x * pc.x / pc.z + p.intrinsics.z + 0.5));
-  const int py = int(floor(p.intrinsics.y * pc.y / pc.z + p.intrinsics.w + 0.5));
+  const vec2 uv = vec2(p.intrinsics.x * pc.x / pc.z + p.intrinsics.z, p.intrinsics.y * pc.y / pc.z + p.intrinsics.w);
+  const int px = int(floor(uv.x + 0.5));
+  const int py = int(floor(uv.y + 0.5));
   if (px < 0 || py < 0 || px >= int(p.image_size.x) || py >= int(p.image_size.y)) return;
   const uint pixel = uint(py) * p.image_size.x + uint(px);
-  const float d = depth[pixel];
-  if (d <= 0.0) return;
+  if (depth[pixel] <= 0.0) return;
   if ((p.flags & 1u) != 0u && mask[pixel] == 0u) return;
-  const float eta = d - pc.z;
-  if (eta < -p.truncation) return;
+  const float d = depth_at(uv, depth[pixel]);
+  const vec4 n = normal[pixel];
+  const float along_normal = n.w > 0.0 ? max(abs(dot(n.xyz, pc / pc.z)), SLAMM_MIN_SDF_COS) : 1.0;
+  const float sdf = (d - pc.z) * along_normal;
+  if (sdf < -p.truncation) return;
 
   Voxels volume = Voxels(p.voxels);
   const uint index = voxel_index(c, p.n);
   uvec2 voxel = volume.v[index];
   const vec2 fw = unpackHalf2x16(voxel.x);
-  const float f = min(1.0, eta / p.truncation);
+  const float f = min(1.0, sdf / p.truncation);
   const float w = fw.y;
   voxel.x = packHalf2x16(vec2((fw.x * w + f) / (w + 1.0), min(w + 1.0, p.max_weight)));
-  if (abs(eta) < p.truncation) {
+  if (abs(sdf) < p.truncation) {
     const vec4 old = unpackUnorm4x8(voxel.y);
     const float cw = round(old.w * 255.0);
     const vec3 colour = (old.rgb * cw + unpackUnorm4x8(rgba[pixel]).rgb) / (cw + 1.0);

@@ -41,6 +41,10 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 // contiguous, so a brick's workgroup touches one 4 KiB block).
 #define SLAMM_BRICK 8
 #define SLAMM_BRICK_VOXELS 512
+// Fusion measures the signed distance along the pixel's normal (eta scaled by |n . ray|), so
+// surfaces seen at grazing angles keep a full truncation band; the scale stops at this cosine,
+// so the band behind a surface reaches at most mu / SLAMM_MIN_SDF_COS along the ray.
+#define SLAMM_MIN_SDF_COS 0.2
 // Depth tiles of 16x16 pixels summarise a frame for brick culling.
 #define SLAMM_DEPTH_TILE 16
 

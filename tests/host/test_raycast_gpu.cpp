@@ -12,6 +12,7 @@
 
 #include "engine/stream.h"
 #include "host/core/gpu_image.h"
+#include "host/slam/preprocess_reference.h"
 #include "host/slam/raycaster.h"
 #include "host/slam/synthetic_frame.h"
 #include "host/slam/tsdf_integrator.h"
@@ -140,6 +141,10 @@ TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {
   engine::Buffer c(context(), depth.size() * 4, engine::MemoryIntent::DeviceLocal, "rgba");
   upload_image(context(), d, depth);
   upload_image(context(), c, frame.rgba);
+  // Normals as fusion gets them: from the frame's vertex map.
+  const auto normals = reference::normal_map(reference::vertex_map(depth, frame.intrinsics), PreprocessParams{});
+  engine::Buffer n(context(), normals.size() * 16, engine::MemoryIntent::DeviceLocal, "normals");
+  upload_image(context(), n, normals);
   const TsdfVolumeConfig config{128, 3.2, Pose(Eigen::Translation3d(-1.6, -1.6, 0.2)), 5.0, 100.0f};
   TsdfVolume volume(context(), config);
   TsdfIntegrator integrator(context(), frame.intrinsics);
@@ -147,7 +152,7 @@ TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {
   s.begin();
   volume.clear(s);
   s.barrier();
-  integrator.record(s, volume, d, c, nullptr, Pose::Identity());
+  integrator.record(s, volume, d, n, c, nullptr, Pose::Identity());
   s.submit_and_wait();
   const auto out = cast(volume, frame.intrinsics, Pose::Identity());
   test::write_figure("raycast_after_fusion_gray.png", io::intensity_preview(out.gray));

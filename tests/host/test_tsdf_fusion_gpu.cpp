@@ -86,13 +86,15 @@ class TsdfFusionGpu : public test::GpuTest {
     for (int frame = 0; frame < 2; ++frame) {
       const auto depth = test::random_depth_m(rng, kW, kH);
       const auto rgba = test::random_rgba(rng, kW, kH);
+      const auto normals = test::random_normals(rng, kW, kH);
       const Pose pose = world_from_camera * random_pose(rng, 0.02, 0.02);
-      reference::integrate(cpu, depth, rgba, mask, kK, pose);
+      reference::integrate(cpu, depth, normals, rgba, mask, kK, pose);
       const auto d = device_from(depth, "depth");
+      const auto nb = device_from(normals, "normals");
       const auto c = device_from(rgba, "rgba");
       engine::Stream s(context());
       s.begin();
-      integrator.record(s, volume, d, c, mask_buffer ? &*mask_buffer : nullptr, pose);
+      integrator.record(s, volume, d, nb, c, mask_buffer ? &*mask_buffer : nullptr, pose);
       s.submit_and_wait();
       EXPECT_LT(volume.kept_bricks(context()), volume.bricks()) << "culling kept every brick";
       EXPECT_GT(volume.kept_bricks(context()), 0u);
@@ -124,13 +126,15 @@ TEST_F(TsdfFusionGpu, ClearedVolumeFusedOnceFromAFlatWall) {
   TsdfVolume volume(context(), config);
   const Image<float> depth(kW, kH, 1.0f);
   const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
+  const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));  // the wall's normal
   const auto d = device_from(depth, "depth");
+  const auto nb = device_from(facing, "normals");
   const auto c = device_from(rgba, "rgba");
   engine::Stream s(context());
   s.begin();
   volume.clear(s);
   s.barrier();
-  integrator.record(s, volume, d, c, nullptr, Pose::Identity());
+  integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
   s.submit_and_wait();
   const TsdfGrid grid = volume.download(context());
   // The voxel column through the image centre: z index k has its centre at 0.5 + (k + 0.5) * 0.02.

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <glm/vec3.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -64,6 +66,17 @@ Image<float> random_depth_m(std::mt19937& rng, int width, int height) {
   for (std::size_t i = 0; i < mm.size(); ++i) {
     const float d = static_cast<float>(mm.pixels[i]) * 0.001f;
     out.pixels[i] = (d < 0.1f || d > 8.0f) ? 0.0f : d;
+  }
+  return out;
+}
+
+Image<glm::vec4> random_normals(std::mt19937& rng, int width, int height) {
+  Image<glm::vec4> out(width, height);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  for (auto& n : out.pixels) {
+    glm::vec3 v(g(rng), g(rng), -std::abs(g(rng)) - 0.2f);
+    v /= std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    n = glm::vec4(v, rng() % 5 == 0 ? 0.0f : 1.0f);
   }
   return out;
 }

@@ -2,7 +2,11 @@
 // printed with any failure, and SLAMM_TEST_SEED=<n> replays one.
 #pragma once
 
+#include <glm/vec4.hpp>
+
 #include <cstdint>
+#include <glm/vec4.hpp>
+
 #include <random>
 
 #include "host/core/image.h"
@@ -17,6 +21,8 @@ std::uint32_t fresh_seed();
 Image<std::uint16_t> random_depth_mm(std::mt19937& rng, int width, int height);
 // Metric depth of the same kind (after depth_to_metres with the default parameters).
 Image<float> random_depth_m(std::mt19937& rng, int width, int height);
+// Random unit normals (w = 1) facing a camera looking along +z, a fifth of them invalid (w = 0).
+Image<glm::vec4> random_normals(std::mt19937& rng, int width, int height);
 // Uniform random RGBA8.
 Image<std::uint32_t> random_rgba(std::mt19937& rng, int width, int height);
 
