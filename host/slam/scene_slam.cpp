@@ -84,15 +84,6 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
                        preprocessor_.rgba(), nullptr,
                        pose_, config_.range);
     for (const auto& maps : reference_) raycaster_.record(stream_, volume_, maps, pose_, config_.range);
-    // E's photometric reference is this frame's own intensity, paired with the model's geometry
-    // cast from its pose, rather than the model's colour: voxel colours come from whichever
-    // pixel each voxel centre projects to, so the cast colour shifts with the viewing
-    // direction, and tracking against it drifted in rotation (0.23 deg in 24 frames of the
-    // exact synthetic sequence at photometric weight 1; 0.01 deg with this).
-    stream_.barrier();
-    for (std::size_t l = 0; l < reference_.size(); ++l) {
-      stream_.copy(preprocessor_.level(static_cast<int>(l)).intensity, reference_[l].intensity);
-    }
     stream_.submit_and_wait();
     report.integrate_ms = sum_ms(stream_, "integrate");
     report.raycast_ms = sum_ms(stream_, "raycast");

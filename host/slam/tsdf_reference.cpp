@@ -73,7 +73,18 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>
         if (std::abs(sdf) < mu) {
           const glm::vec4 old = glm::unpackUnorm4x8(grid.rgba[i]);
           const float cw = std::round(old.w * 255.0f);
-          const glm::vec4 fresh = glm::unpackUnorm4x8(rgba.at(px, py));
+          // As integrate.comp: the colour of the surface point nearest the voxel.
+          int cx = px, cy = py;
+          if (nv.w > 0.0f) {
+            const Eigen::Vector3f ps = pc - sdf * Eigen::Vector3f(nv.x, nv.y, nv.z);
+            const int sx = static_cast<int>(std::floor(k.fx * ps.x() / ps.z() + k.cx + 0.5f));
+            const int sy = static_cast<int>(std::floor(k.fy * ps.y() / ps.z() + k.cy + 0.5f));
+            if (ps.z() > 0.0f && sx >= 0 && sy >= 0 && sx < depth.width && sy < depth.height) {
+              cx = sx;
+              cy = sy;
+            }
+          }
+          const glm::vec4 fresh = glm::unpackUnorm4x8(rgba.at(cx, cy));
           const glm::vec3 colour = (glm::vec3(old) * cw + glm::vec3(fresh)) / (cw + 1.0f);
           grid.rgba[i] = glm::packUnorm4x8(glm::vec4(colour, std::min(cw + 1.0f, 255.0f) / 255.0f));
         }

@@ -68,9 +68,22 @@ void main() {
   const float w = fw.y;
   voxel.x = packHalf2x16(vec2((fw.x * w + f) / (w + 1.0), min(w + 1.0, p.max_weight)));
   if (abs(sdf) < p.truncation) {
+    // Colour of the surface point nearest the voxel (p_c - sdf n), not of the pixel the voxel
+    // centre projects to: that one lies sdf * tan(view angle) to the side, so voxels off the
+    // surface would take colours that shift with the viewing direction, and E's photometric
+    // term would follow them.
+    uint colour_pixel = pixel;
+    if (n.w > 0.0) {
+      const vec3 ps = pc - sdf * n.xyz;
+      const int sx = int(floor(p.intrinsics.x * ps.x / ps.z + p.intrinsics.z + 0.5));
+      const int sy = int(floor(p.intrinsics.y * ps.y / ps.z + p.intrinsics.w + 0.5));
+      if (ps.z > 0.0 && sx >= 0 && sy >= 0 && sx < int(p.image_size.x) && sy < int(p.image_size.y)) {
+        colour_pixel = uint(sy) * p.image_size.x + uint(sx);
+      }
+    }
     const vec4 old = unpackUnorm4x8(voxel.y);
     const float cw = round(old.w * 255.0);
-    const vec3 colour = (old.rgb * cw + unpackUnorm4x8(rgba[pixel]).rgb) / (cw + 1.0);
+    const vec3 colour = (old.rgb * cw + unpackUnorm4x8(rgba[colour_pixel]).rgb) / (cw + 1.0);
     voxel.y = packUnorm4x8(vec4(colour, min(cw + 1.0, 255.0) / 255.0));
   }
   volume.v[index] = voxel;
