@@ -19,6 +19,10 @@ find_package(TinyGLTF REQUIRED)
 # headers and calls find_dependency(OpenGL), so libqhull-dev and libgl-dev must be installed
 # beside libmujoco-dev (which does not pull them in). mujoco::mujoco's include dirs are SYSTEM.
 find_package(mujoco 2.2 REQUIRED)
+# OMPL plans the arm's joint-space motions (robot/planning). Its config sets OMPL_INCLUDE_DIRS
+# and OMPL_LIBRARIES but defines no imported target (wrapped below); its pkg-config file is
+# broken (-std=c++14, a NOTFOUND link dir), so it is not used.
+find_package(ompl 1.5 REQUIRED)
 if(SLAMM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
@@ -27,3 +31,12 @@ endif()
 add_library(slamm_opencv INTERFACE)
 target_include_directories(slamm_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(slamm_opencv INTERFACE ${OpenCV_LIBS})
+
+# OMPL (and the Boost headers it includes) as SYSTEM includes, so that -Werror applies to our
+# code only. Only libompl itself is linked: OMPL_LIBRARIES also names the libboost_serialization,
+# _filesystem and _system .so development links, which libompl-dev does not pull in (only the
+# versioned runtime libraries, which libompl.so already lists as NEEDED).
+find_library(SLAMM_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+add_library(slamm_ompl INTERFACE)
+target_include_directories(slamm_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(slamm_ompl INTERFACE ${SLAMM_OMPL_LIBRARY})

@@ -22,6 +22,8 @@ libs=(libopencv-dev libopencv-contrib-dev libpng-dev libeigen3-dev libglm-dev li
       libgtest-dev libgmock-dev libbenchmark-dev)
 # MuJoCo physics for the simulated world; its CMake config also needs qhull and GL headers.
 libs+=(libmujoco-dev libqhull-dev libgl-dev)
+# OMPL for the arm's joint-space motion planning (robot/planning).
+libs+=(libompl-dev)
 # Node.js for the Khronos glTF validator (npm package gltf-validator).
 node=()
 command -v node >/dev/null 2>&1 || node+=(nodejs)

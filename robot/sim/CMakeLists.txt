@@ -17,9 +17,11 @@ add_custom_command(
 add_library(slamm_sim STATIC
   camera_fields.cpp
   json_reader.cpp
+  mjcf_format.cpp
   mjcf_writer.cpp
   physics_world.cpp
-  probe_motion.cpp
+  robot_joints.cpp
+  robot_mjcf.cpp
   scene.cpp
   scene_checks.cpp
   scene_fields.cpp
@@ -28,5 +30,5 @@ add_library(slamm_sim STATIC
   ${default_scene_cpp})
 target_include_directories(slamm_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_sim
-  PUBLIC Eigen3::Eigen mujoco::mujoco
+  PUBLIC Eigen3::Eigen mujoco::mujoco slamm_robot
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt slamm_warnings)

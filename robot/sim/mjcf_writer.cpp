@@ -4,20 +4,15 @@
 
 #include <iterator>
 
+#include "robot/sim/mjcf_format.h"
 #include "robot/sim/shape_geometry.h"
 
 namespace slamm::sim {
 namespace {
 
-// fmt's "{}" prints the shortest text that reads back to the same double: the model gets
-// exactly the scene's numbers.
-std::string vec(const Eigen::Vector3d& v) { return fmt::format("{} {} {}", v.x(), v.y(), v.z()); }
-
-std::string placement(const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return fmt::format("pos=\"{}\" quat=\"{} {} {} {}\"", vec(T.translation()), q.w(), q.x(), q.y(),
-                     q.z());
-}
+using mjcf::friction;
+using mjcf::placement;
+using mjcf::vec;
 
 std::string rgba(const Appearance& a) {
   return fmt::format("rgba=\"{} {} {} 1\"", a.color.x(), a.color.y(), a.color.z());
@@ -37,11 +32,6 @@ std::string geom_shape(const Shape& s) {
       return fmt::format("type=\"capsule\" size=\"{} {}\"", s.radius, s.length / 2 - s.radius);
   }
   return {};
-}
-
-// Torsional and rolling friction (condim 3 ignores them) stay at MuJoCo's defaults.
-std::string friction(double sliding) {
-  return fmt::format("friction=\"{} 0.005 0.0001\"", sliding);
 }
 
 void write_object(std::string& xml, const SceneObject& o) {
@@ -66,7 +56,8 @@ void write_object(std::string& xml, const SceneObject& o) {
 
 std::string object_body_name(const std::string& object_name) { return "object/" + object_name; }
 
-std::string scene_to_mjcf(const Scene& scene, const PhysicsOptions& options) {
+std::string scene_to_mjcf(const Scene& scene, const robot::RobotModel& robot,
+                          const PhysicsOptions& options) {
   std::string xml;
   auto out = std::back_inserter(xml);
   fmt::format_to(out, "<mujoco model=\"slamm_scene\">\n");
@@ -96,16 +87,10 @@ std::string scene_to_mjcf(const Scene& scene, const PhysicsOptions& options) {
                    friction(scene.table.friction), rgba(scene.table.appearance));
   }
   for (const SceneObject& o : scene.objects) write_object(xml, o);
-  const ProbeOptions& probe = options.probe;
-  // The body's origin is the fingertip; the capsule rises from it.
-  fmt::format_to(out,
-                 "    <body name=\"{}\" mocap=\"true\" pos=\"{}\">\n"
-                 "      <geom name=\"{}\" type=\"capsule\" size=\"{} {}\" pos=\"0 0 {}\" {} "
-                 "rgba=\"0.9 0.2 0.2 1\"/>\n    </body>\n",
-                 kProbeBodyName, vec(probe.park_position), kProbeBodyName, probe.radius,
-                 probe.length / 2 - probe.radius, probe.length / 2 - probe.radius,
-                 friction(probe.friction));
-  xml += "  </worldbody>\n</mujoco>\n";
+  xml += robot_bodies_mjcf(robot, scene.T_world_torso, options.robot);
+  xml += "  </worldbody>\n  <actuator>\n";
+  xml += robot_actuators_mjcf(robot, options.robot);
+  xml += "  </actuator>\n</mujoco>\n";
   return xml;
 }
 

@@ -6,6 +6,9 @@
 #include <array>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
+
+#include "robot/kinematics/forward_kinematics.h"
 
 namespace slamm::sim {
 namespace {
@@ -45,23 +48,33 @@ int require_id(const mjModel* m, int type, const std::string& name) {
 
 }  // namespace
 
-PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsOptions& options)
+PhysicsWorld::PhysicsWorld(const Scene& scene, robot::RobotModel robot,
+                           const PhysicsOptions& options)
     : options_(options),
-      mjcf_(scene_to_mjcf(scene, options)),
+      robot_(std::move(robot)),
+      T_world_base_(scene.T_world_torso),
+      mjcf_(scene_to_mjcf(scene, robot_, options)),
       model_(load_from_memory(mjcf_)),
-      data_(mj_makeData(model_.get())) {
+      data_(mj_makeData(model_.get())),
+      joints_(*model_, robot_) {
   if (!data_) throw std::runtime_error("MuJoCo: cannot allocate the simulation state");
   for (const SceneObject& o : scene.objects) {
     const int joint = require_id(model_.get(), mjOBJ_JOINT, object_body_name(o.name));
     objects_.push_back({o.name, model_->jnt_qposadr[joint]});
   }
-  probe_mocap_ = model_->body_mocapid[require_id(model_.get(), mjOBJ_BODY, kProbeBodyName)];
-  mj_forward(model_.get(), data_.get());
+  place_robot(neutral_robot_state(robot_));
 }
+
+PhysicsWorld::PhysicsWorld(const Scene& scene, const PhysicsOptions& options)
+    : PhysicsWorld(scene, robot::baxter_model(), options) {}
 
 void PhysicsWorld::step(int steps) {
   for (int i = 0; i < steps; ++i) {
-    mj_step(model_.get(), data_.get());
+    // Split step: the feed-forward torques need this state's bias forces (computed in step1)
+    // and must be in place before the accelerations (step2).
+    mj_step1(model_.get(), data_.get());
+    joints_.apply_feedforward(*model_, targets_, *data_);
+    mj_step2(model_.get(), data_.get());
     // MuJoCo answers a non-finite state by resetting to the initial one with a warning; a
     // world that jumps back in time must stop the run instead.
     for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
@@ -96,16 +109,32 @@ std::vector<Pose> PhysicsWorld::object_poses() const {
   return poses;
 }
 
-void PhysicsWorld::set_probe_position(const Eigen::Vector3d& fingertip) {
-  mjtNum* p = data_->mocap_pos + 3 * probe_mocap_;
-  p[0] = fingertip.x();
-  p[1] = fingertip.y();
-  p[2] = fingertip.z();
+void PhysicsWorld::set_robot_targets(const RobotTargets& targets) {
+  targets_ = targets;
+  joints_.set_position_targets(targets_.position, *data_);
 }
 
-Eigen::Vector3d PhysicsWorld::probe_position() const {
-  const mjtNum* p = data_->mocap_pos + 3 * probe_mocap_;
-  return {p[0], p[1], p[2]};
+void PhysicsWorld::place_robot(const robot::RobotState& q) {
+  joints_.set_positions(q, *data_);
+  set_robot_targets({q, robot::RobotState{}, robot::RobotState{}});
+  mj_forward(model_.get(), data_.get());
+}
+
+std::vector<Pose> PhysicsWorld::robot_link_poses() const {
+  std::vector<Pose> poses = robot::link_poses(robot_, robot_positions());
+  for (Pose& T : poses) T = T_world_base_ * T;
+  return poses;
+}
+
+WorldState PhysicsWorld::state() const {
+  WorldState s;
+  s.time = time();
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+    s.objects.push_back({objects_[i].name, object_pose(i)});
+  s.joints = robot_positions();
+  s.T_world_base = T_world_base_;
+  s.T_world_links = robot_link_poses();
+  return s;
 }
 
 }  // namespace slamm::sim

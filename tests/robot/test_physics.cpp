@@ -1,44 +1,27 @@
-// The MuJoCo world built from the default scene: objects rest still, a probe poke moves only
-// its target, decals are not physical, and the same scene and commands replay bit for bit.
+// The MuJoCo world built from the default scene: objects rest still beside the robot holding
+// its neutral pose, decals are not physical, objects keep their mass and friction, and the same
+// scene and commands replay bit for bit. Pokes and grasps with the arm: test_sim_arm_poke.cpp
+// and test_sim_grasp.cpp.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
+#include <numbers>
 #include <string>
 
 #include "robot/sim/physics_world.h"
-#include "robot/sim/probe_motion.h"
 #include "robot/sim/scene_parser.h"
-#include "robot/sim/shape_geometry.h"
 
 namespace slamm::sim {
 namespace {
-
-constexpr double kPokeSpeed = 0.1;  // m/s, a slow, careful push
 
 int steps_for(const PhysicsWorld& world, double seconds) {
   return static_cast<int>(std::lround(seconds / world.timestep()));
 }
 
-double extent_along(const SceneObject& o, const Eigen::Vector3d& u) {
-  double hi = -1e9;
-  for (const Part& p : o.parts) {
-    hi = std::max(hi, support_point(p.shape, o.T_world_object * p.T_object_part, u).dot(u));
-  }
-  return hi;
-}
-
-// The poke DESIGN.md describes, pushing away from Baxter (+x): start 3 cm before the object's
-// near side at half its height, end 2 cm past its centre.
-struct PokeLine {
-  Eigen::Vector3d start, end;
-};
-PokeLine poke_line(const Scene& scene, const SceneObject& o, double probe_radius) {
-  const Eigen::Vector3d c = o.T_world_object.translation();
-  const double near_x = -extent_along(o, -Eigen::Vector3d::UnitX());
-  const double top = extent_along(o, Eigen::Vector3d::UnitZ());
-  const double z = (scene.table.height + top) / 2;
-  return {{near_x - probe_radius - 0.03, c.y(), z}, {c.x() + 0.02, c.y(), z}};
+bool is_robot_geom(const mjModel& m, int geom) {
+  return std::string(mj_id2name(&m, mjOBJ_GEOM, geom)).starts_with("robot/");
 }
 
 TEST(Physics, ObjectsRestStillOnTheTable) {
@@ -61,69 +44,31 @@ TEST(Physics, ObjectsRestStillOnTheTable) {
                 moved * 1e6, turned);
   }
   std::printf("%d steps in %.3f s: %.0f steps/s (this build)\n", steps, wall, steps / wall);
-  // Nothing but objects on the table is in contact: the parked probe touches nothing.
-  const int probe_body = mj_name2id(&world.model(), mjOBJ_BODY, kProbeBodyName);
+  // Nothing but objects on the table is in contact: the robot at its neutral pose touches
+  // nothing, and holds that pose.
   for (int c = 0; c < world.data().ncon; ++c) {
     const mjContact& con = world.data().contact[c];
-    EXPECT_NE(world.model().geom_bodyid[con.geom1], probe_body);
-    EXPECT_NE(world.model().geom_bodyid[con.geom2], probe_body);
+    EXPECT_FALSE(is_robot_geom(world.model(), con.geom1));
+    EXPECT_FALSE(is_robot_geom(world.model(), con.geom2));
   }
-}
-
-class PokeEachObject : public testing::TestWithParam<std::size_t> {};
-
-TEST_P(PokeEachObject, MovesTheTargetAndNothingElse) {
-  const Scene scene = default_scene();
-  PhysicsWorld world(scene);
-  const std::size_t target = GetParam();
-  const auto before = world.object_poses();
-  const PokeLine line = poke_line(scene, scene.objects[target], world.options().probe.radius);
-  poke(world, line.start, line.end, kPokeSpeed);
-  world.step(steps_for(world, 1.0));  // let everything come to rest
-  for (std::size_t i = 0; i < world.object_count(); ++i) {
-    const double moved = (world.object_pose(i).translation() - before[i].translation()).norm();
-    std::printf("poke %-15s: %-15s moved %8.2f mm\n", world.object_name(target).c_str(),
-                world.object_name(i).c_str(), moved * 1e3);
-    if (i == target) {
-      EXPECT_GE(moved, 0.02) << world.object_name(i);
-    } else {
-      EXPECT_LT(moved, 0.002) << world.object_name(i);
-    }
-  }
-  EXPECT_EQ(world.probe_position(), world.options().probe.park_position);
-}
-
-INSTANTIATE_TEST_SUITE_P(DefaultScene, PokeEachObject, testing::Range<std::size_t>(0, 6),
-                         [](const testing::TestParamInfo<std::size_t>& param) {
-                           return default_scene().objects[param.param].name;
-                         });
-
-// A push through the centre of a symmetric object moves it straight (MuJoCo's default pyramidal
-// friction cone slid them 16-22 mm sideways; see mjcf_writer.cpp).
-TEST(Physics, ACentredPokeOfASymmetricObjectGoesStraight) {
-  const Scene scene = default_scene();
-  for (const char* name : {"yellow_button", "green_android", "yellow_figure"}) {
-    PhysicsWorld world(scene);
-    const std::size_t i = *world.find_object(name);
-    const PokeLine line = poke_line(scene, scene.objects[i], world.options().probe.radius);
-    poke(world, line.start, line.end, kPokeSpeed);
-    world.step(steps_for(world, 0.5));
-    const Eigen::Vector3d moved =
-        world.object_pose(i).translation() - scene.objects[i].T_world_object.translation();
-    EXPECT_GT(moved.x(), 0.02) << name;
-    EXPECT_LT(std::abs(moved.y()), 1e-3) << name;
-  }
+  const robot::RobotState q = world.robot_positions();
+  const robot::RobotState neutral = neutral_robot_state(world.robot());
+  EXPECT_LT((q.left - neutral.left).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((q.right - neutral.right).cwiseAbs().maxCoeff(), 1e-4);
 }
 
 TEST(Physics, DecalsHaveNoPhysicsBody) {
   const Scene scene = default_scene();
   const PhysicsWorld world(scene);
   const mjModel& m = world.model();
-  // world + one body per object + the probe; floor + table (top, 4 legs) + parts + probe.
-  EXPECT_EQ(m.nbody, 1 + static_cast<int>(scene.objects.size()) + 1);
-  int parts = 0;
+  // world + one body per object + one per robot link; floor + table (top, 4 legs) + parts +
+  // the robot's collision shapes.
+  const robot::RobotDescription& robot = world.robot().description();
+  EXPECT_EQ(m.nbody, 1 + static_cast<int>(scene.objects.size() + robot.links.size()));
+  int parts = 0, shapes = 0;
   for (const SceneObject& o : scene.objects) parts += static_cast<int>(o.parts.size());
-  EXPECT_EQ(m.ngeom, 1 + 5 + parts + 1);
+  for (const robot::LinkDesc& l : robot.links) shapes += static_cast<int>(l.collision.size());
+  EXPECT_EQ(m.ngeom, 1 + 5 + parts + shapes);
   for (const Decal& d : scene.decals) {
     EXPECT_FALSE(world.find_object(d.name).has_value());
     EXPECT_EQ(world.mjcf().find(d.name), std::string::npos) << d.name;
@@ -148,21 +93,23 @@ TEST(Physics, ObjectsCarryTheirMassAndFriction) {
   EXPECT_EQ(m.opt.timestep, 0.002);
 }
 
+// Servo targets that swing the left arm down over the table and back: the same scene and the
+// same targets give the same state, bit for bit.
 TEST(Physics, SameSceneAndCommandsReplayBitForBit) {
   const Scene scene = default_scene();
   auto run = [&] {
     PhysicsWorld world(scene);
+    RobotTargets targets = world.robot_targets();
     std::vector<double> trajectory;
-    for (std::size_t target : {4u, 5u}) {
-      const PokeLine line = poke_line(scene, scene.objects[target], world.options().probe.radius);
-      world.set_probe_position(line.start);
-      for (int k = 0; k < 20; ++k) {
-        move_probe_to(world, line.start + (line.end - line.start) * ((k + 1) / 20.0), kPokeSpeed);
-        const mjData& d = world.data();
-        trajectory.insert(trajectory.end(), d.qpos, d.qpos + world.model().nq);
-        trajectory.insert(trajectory.end(), d.qvel, d.qvel + world.model().nv);
-      }
-      world.park_probe();
+    for (int k = 0; k < 1000; ++k) {
+      const double s = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * k / 1000.0);
+      targets.position.left[1] = -0.55 + 0.6 * s;  // s1 lowers the arm
+      targets.position.left[3] = 0.75 + 0.5 * s;   // e1
+      world.set_robot_targets(targets);
+      world.step();
+      const mjData& d = world.data();
+      trajectory.insert(trajectory.end(), d.qpos, d.qpos + world.model().nq);
+      trajectory.insert(trajectory.end(), d.qvel, d.qvel + world.model().nv);
     }
     return trajectory;
   };

@@ -1,0 +1,92 @@
+// One grasp candidate made into an untimed plan: transit -> approach -> close -> lift ->
+// carry -> view. The cheap checks (IK, straight lines) come before the transit's RRT-Connect.
+#include <algorithm>
+
+#include "robot/kinematics/forward_kinematics.h"
+#include "robot/planning/planning_context.h"
+
+namespace slamm::planning {
+
+std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& g) {
+  const PlannerOptions& o = ctx.options();
+  const robot::RobotModel& model = ctx.planner.collision_model().model();
+  const auto& grip = model.description().gripper(ctx.side);
+  const double open = finger_position_for_width(model, ctx.side, grip.open_width);
+  const double holding = finger_position_for_width(model, ctx.side, g.width);
+  ++ctx.tally.candidates;
+
+  // The grasp itself and the straight line back to the pre-grasp (fingers may touch the
+  // object), solved backwards so that the pre-grasp lies on the grasp's IK branch.
+  StageRules contact = ctx.rules(o.contact_margin, open);
+  contact.fingers_may_touch_target = true;
+  const CollisionChecker at_object = ctx.checker(contact, true);
+  const auto q_grasp = ctx.solve(at_object, g.grasp);
+  if (!q_grasp) return std::nullopt;
+  auto back = ctx.line(at_object, *q_grasp, g.pre_grasp);
+  if (!back) return std::nullopt;
+  std::reverse(back->begin(), back->end());
+  const StageRules free = ctx.rules(ctx.transit_margin, open);
+  const CollisionChecker in_free_space = ctx.checker(free, true);
+  if (const auto c = in_free_space.first_contact(back->front())) {
+    ++ctx.tally.in_collision;
+    ctx.tally.last_contact = "pre-grasp: " + c->a + " - " + c->b;
+    return std::nullopt;
+  }
+
+  // The object from here on moves with the hand: its geometry in the last arm link's frame.
+  const robot::ArmFrames at_grasp = robot::arm_frames(ctx.arm(), *q_grasp);
+  const Eigen::Isometry3d T_link_base = at_grasp.links[robot::kArmDof - 1].inverse();
+  std::vector<Convex> carried;
+  for (const Convex& c : ctx.target.parts) carried.push_back(transformed(T_link_base, c));
+  const Eigen::Isometry3d T_endpoint_object = at_grasp.endpoint.inverse() * ctx.box.T_base_box;
+
+  StageRules lift = ctx.rules(o.contact_margin, holding);
+  lift.carried = carried;
+  lift.carried_may_touch_table = true;
+  const CollisionChecker lifting = ctx.checker(lift, false);
+  Eigen::Isometry3d lifted = g.grasp;
+  lifted.translation().z() += o.lift_height;
+  const auto up = ctx.line(lifting, *q_grasp, lifted);
+  if (!up) return std::nullopt;
+
+  StageRules carry = ctx.rules(ctx.transit_margin, holding);
+  carry.carried = carried;
+  const CollisionChecker carrying = ctx.checker(carry, false);
+  const Eigen::Isometry3d T_base_object_lifted =
+      robot::endpoint_pose(ctx.arm(), up->back()) * T_endpoint_object;
+  const Eigen::Vector3d hold = hold_point(ctx.T_base_camera, ctx.side, o.view);
+  auto q_view = ctx.solve(carrying, view_start_pose(T_base_object_lifted, T_endpoint_object, hold));
+  if (!q_view) return std::nullopt;
+  q_view = centre_wrist_roll(carrying, *q_view, T_endpoint_object);
+  const ViewKeyframes views =
+      view_keyframes(carrying, *q_view, T_endpoint_object, ctx.T_base_camera, o.view);
+  if (views.reached == 0) {
+    ++ctx.tally.no_ik;
+    return std::nullopt;
+  }
+
+  // The expensive part last: joint-space motions, OMPL where the straight line collides.
+  const auto to_view = ctx.transit(carrying, up->back(), *q_view);
+  if (!to_view) return std::nullopt;
+  const auto to_pre = ctx.transit(in_free_space, ctx.q_current(), back->front());
+  if (!to_pre) return std::nullopt;
+
+  ManipulationPlan plan;
+  plan.kind = PlanKind::grasp;
+  plan.arm = ctx.side;
+  plan.grasp = g;
+  plan.target = ctx.target;
+  plan.view_keyframes_requested = views.requested;
+  plan.view_keyframes_reached = views.reached;
+  plan.segments.push_back({SegmentKind::transit, *to_pre, {}, open, free, true});
+  plan.segments.push_back({SegmentKind::approach, *back, {}, open, contact, true});
+  StageRules closing = contact;
+  closing.gripper = holding;  // checked at the end: the fingers only move towards the object
+  plan.segments.push_back({SegmentKind::close_gripper, {*q_grasp}, {}, holding, closing, true});
+  plan.segments.push_back({SegmentKind::lift, *up, {}, holding, lift, false});
+  plan.segments.push_back({SegmentKind::carry, *to_view, {}, holding, carry, false});
+  plan.segments.push_back({SegmentKind::view, views.path, {}, holding, carry, false});
+  return plan;
+}
+
+}  // namespace slamm::planning

@@ -1,0 +1,70 @@
+// Manipulation planning (paper section III-B), the entry point: given an object's pose and
+// extents, the scene and the robot's current state, a timed plan for one arm - a grasp
+// (transit to the pre-grasp, straight approach, close, lift, carry in front of the head
+// camera and turn it through views of all its sides) where the gripper fits the object and
+// IK finds a collision-free grasp, else a poke (transit to the start beside the object,
+// straight push through it, retreat) - or a typed failure. Nothing inside throws out of
+// plan(): OMPL runs inside joint_space_planner, which turns its exceptions into statuses.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "robot/kinematics/robot_model.h"
+#include "robot/planning/cartesian_line.h"
+#include "robot/planning/joint_space_planner.h"
+#include "robot/planning/plan.h"
+#include "robot/planning/robot_collision_model.h"
+#include "robot/planning/view_trajectory.h"
+
+namespace slamm::planning {
+
+struct PlannerOptions {
+  double transit_margin = 0.01;    // free-space motions keep this from the environment (m)
+  double contact_margin = 0.004;   // the straight lines near the table and objects (m)
+  double self_margin = 0.005;      // between the robot's own links (m)
+  double velocity_scale = 0.5;     // of each joint's velocity limit
+  double acceleration_time = 0.5;  // s to reach the (scaled) velocity limit from rest
+  double sample_dt = 0.01;         // s between timed waypoints (Baxter's trajectory rate: 100 Hz)
+  double approach_speed = 0.08, poke_speed = 0.10, lift_speed = 0.08;  // tool speeds (m/s)
+  double lift_height = 0.15, retreat_height = 0.10;  // m, straight up after grasp / poke
+  double gripper_close_s = 1.0;
+  int ik_seeds = 4;           // IK starts per candidate pose: current, neutral, then random
+  int max_transit_plans = 4;  // RRT-Connect calls per plan() before giving up
+  std::uint32_t seed = 1;     // IK restarts and random IK starts
+  GraspOptions grasp;
+  PokeOptions poke;
+  ViewOptions view;
+  LineOptions line;
+  JointPlanOptions joint;
+};
+
+struct PlanRequest {
+  ObjectEstimate target;      // world frame: pose of the box centre, extents, kind if known
+  robot::RobotState current;  // both arms, head, grippers
+  // The head camera (optical axes), world frame; default: the model's head camera at
+  // current.head_pan.
+  std::optional<Eigen::Isometry3d> T_world_camera;
+  bool allow_grasp = true;
+  std::optional<robot::Side> arm;  // only this arm (default: the nearer first, then the other)
+};
+
+class ManipulationPlanner {
+ public:
+  // Keeps a reference to `model`: it must outlive the planner.
+  explicit ManipulationPlanner(const robot::RobotModel& model, PlannerOptions options = {});
+
+  // `scene` holds the table and the other objects (not the target).
+  PlanOutcome plan(const PlanningScene& scene, const PlanRequest& request) const;
+
+  const RobotCollisionModel& collision_model() const noexcept { return robot_; }
+  const PlannerOptions& options() const noexcept { return options_; }
+  TimingLimits timing_limits(robot::Side side) const;
+
+ private:
+  const robot::RobotModel& model_;
+  RobotCollisionModel robot_;
+  PlannerOptions options_;
+};
+
+}  // namespace slamm::planning
