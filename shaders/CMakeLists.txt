@@ -18,6 +18,8 @@ slamm_add_shaders(
     fusion/brick_occupancy.comp
     raycast/raycast.comp
     tracking/icp_reduce.comp
+    sim/render.comp
+    sim/depth_noise.comp
     test/affine.comp
     test/address_rewrite.comp
     test/image_scale.comp)
