@@ -16,6 +16,8 @@ add_library(slamm_host STATIC
   mesh/marching_cubes.cpp
   mesh/marching_cubes_tables.cpp
   pipeline/fuse_job.cpp
+  pipeline/sim_bench.cpp
+  pipeline/sim_job.cpp
   slam/icp_params.cpp
   slam/icp_reference.cpp
   slam/icp_system.cpp
@@ -32,12 +34,23 @@ add_library(slamm_host STATIC
   slam/tsdf_reference.cpp
   slam/tsdf_view.cpp
   slam/tsdf_volume.cpp
-  slam/trajectory_metrics.cpp)
+  slam/trajectory_metrics.cpp
+  sim/head_camera.cpp
+  sim/render_bench.cpp
+  sim/render_reference.cpp
+  sim/render_world.cpp
+  sim/robot_appearance.cpp
+  sim/scene_renderer.cpp
+  sim/sim_primitives.cpp)
 target_include_directories(slamm_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_host
   PUBLIC slamm_engine slamm_shaders slamm_gpu_structs slamm_opencv glm::glm fmt::fmt Eigen3::Eigen
   PRIVATE PNG::PNG
   PRIVATE TinyGLTF::TinyGLTF
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json slamm_warnings)
+# The simulated head camera (host/sim) renders the world robot/ describes: host -> robot.
+target_link_libraries(slamm_host PUBLIC slamm_sim slamm_robot)
+# `slamm sim` (pipeline/sim_job) drives the simulated Baxter and plans its pokes and grasps.
+target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
 
 add_subdirectory(app)

@@ -82,3 +82,39 @@ foreach(t test_robot_description test_robot_kinematics test_robot_ik)
   target_link_libraries(${t} PRIVATE slamm_robot)
 endforeach()
 target_compile_definitions(test_robot_description PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The simulated robot (robot/sim with Baxter in MuJoCo) and the hardware interface
+# (robot/hardware). These link no host code, so they build without the engine and shaders.
+add_library(slamm_robot_test_support STATIC robot/support/arm_motion.cpp robot/support/seed.cpp)
+target_include_directories(slamm_robot_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slamm_robot_test_support
+  PUBLIC GTest::gtest slamm_sim_robot
+  PRIVATE slamm_warnings)
+function(slamm_robot_test name labels)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE slamm_robot_test_support GTest::gtest_main slamm_warnings)
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${labels}" ENVIRONMENT "${SLAMM_TEST_ENV}")
+endfunction()
+slamm_robot_test(test_sim_robot_model "unit" robot/test_sim_robot_model.cpp)
+slamm_robot_test(test_sim_arm_poke "unit" robot/test_sim_arm_poke.cpp)
+slamm_robot_test(test_sim_grasp "unit" robot/test_sim_grasp.cpp)
+slamm_robot_test(test_sim_tracking "unit" robot/test_sim_tracking.cpp)
+slamm_robot_test(test_robot_safety "unit" robot/test_robot_safety.cpp)
+slamm_robot_test(test_joint_trajectory "unit" robot/test_joint_trajectory.cpp)
+# The simulated head camera (host/sim): GPU ray tracing of the scene and the depth noise model.
+slamm_test(test_sim_render_gpu "gpu" host/test_sim_render_gpu.cpp)
+# Manipulation planning (robot/planning -> slamm_planning): exact convex distances, the arm's
+# collision checker, grasp/poke generation, OMPL plans on the default scene, timing. These link
+# GoogleTest directly instead of going through slamm_test: its support library brings in
+# slamm_host (and with it the GPU side and the slamm binary), which robot/ tests never need.
+# test_manipulation_planning runs as one CTest test: its cases share the plans of the whole
+# scene, made once per process (about 15 s in the dev preset, 50 ms in release).
+foreach(t test_collision_geometry test_manipulation_planning)
+  add_executable(${t} robot/${t}.cpp)
+  target_link_libraries(${t} PRIVATE slamm_planning GTest::gtest_main slamm_warnings)
+endforeach()
+gtest_discover_tests(test_collision_geometry DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS "unit" ENVIRONMENT "${SLAMM_TEST_ENV}")
+add_test(NAME test_manipulation_planning COMMAND test_manipulation_planning)
+set_tests_properties(test_manipulation_planning PROPERTIES LABELS "unit" ENVIRONMENT "${SLAMM_TEST_ENV}")

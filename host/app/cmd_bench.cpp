@@ -1,7 +1,8 @@
 // `slamm bench`: GPU time of every operator at 640x480 - preprocessing, and fusion, ray casting
 // (with and without brick leaps) and one tracking iteration at each TSDF resolution - over
 // >= 20 runs after warm-up, from the engine's timestamp queries. Prints median/min/max per
-// operator; --json FILE writes the same numbers.
+// operator; then IK time per solve and the simulated camera's time per frame; --json FILE
+// writes the same numbers.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,7 @@
 
 #include "engine/context.h"
 #include "engine/stream.h"
+#include "host/app/bench_robot_sim.h"
 #include "host/app/commands.h"
 #include "host/core/stats.h"
 #include "host/io/atomic_file.h"
@@ -32,6 +34,7 @@ struct Options {
   std::optional<std::filesystem::path> dataset;
   std::optional<std::filesystem::path> json;
   std::vector<int> resolutions{256, 512};
+  bool skip_robot = false;
 };
 
 // Per operator, the GPU ms of each measured run; scopes of one name within a run (one per
@@ -144,6 +147,7 @@ void run(const Options& o) {
     report["operators"][name] = {{"median_ms", s.median}, {"min_ms", s.min}, {"max_ms", s.max},
                                  {"mean_ms", s.mean}, {"count", s.count}};
   }
+  if (!o.skip_robot) bench_robot_and_sim(context, 5, report);
   if (o.json) {
     io::write_text_atomic(*o.json, report.dump(2) + "\n");
     fmt::print("wrote {}\n", o.json->string());
@@ -162,6 +166,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--resolutions", o->resolutions, "TSDF resolutions to measure fusion, ray casting and tracking at")
       ->capture_default_str()
       ->delimiter(',');
+  cmd->add_flag("--skip-robot", o->skip_robot, "Leave out IK and the simulated camera");
   cmd->callback([o] { run(*o); });
 }
 

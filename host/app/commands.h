@@ -9,5 +9,6 @@ void add_devices_command(CLI::App& app);
 void add_preprocess_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_fuse_command(CLI::App& app);
+void add_sim_command(CLI::App& app);
 
 }  // namespace slamm::app

@@ -1,0 +1,517 @@
+#include "host/pipeline/sim_job.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/mat.hpp>
+#include <opencv2/imgproc.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+
+#include "host/core/input_error.h"
+#include "host/io/atomic_file.h"
+#include "host/io/image_io.h"
+#include "host/sim/render_world.h"
+#include "robot/hardware/sim_robot.h"
+#include "robot/planning/joint_space_planner.h"
+#include "robot/planning/manipulation_planner.h"
+#include "robot/planning/planning_scene.h"
+#include "robot/sim/scene_parser.h"
+#include "robot/sim/shape_geometry.h"
+
+namespace slamm {
+namespace {
+
+using hardware::GripperAction;
+using hardware::JointTrajectory;
+using robot::Side;
+
+constexpr double kExploreAmplitude = 0.3;  // rad of head pan either side of straight ahead
+constexpr int kSettleFrames = 20;          // 1 s after the last command
+constexpr int kMaxFrames = 20000;          // a script that never ends (it cannot, but cap it)
+
+const char* shape_name(sim::ShapeKind k) {
+  switch (k) {
+    case sim::ShapeKind::kBox: return "box";
+    case sim::ShapeKind::kCylinder: return "cylinder";
+    case sim::ShapeKind::kSphere: return "sphere";
+    case sim::ShapeKind::kCapsule: return "capsule";
+  }
+  return "unknown";
+}
+
+nlohmann::json shape_size(const sim::Shape& s) {
+  switch (s.kind) {
+    case sim::ShapeKind::kBox: return {s.extents.x(), s.extents.y(), s.extents.z()};
+    case sim::ShapeKind::kCylinder: return {{"radius", s.radius}, {"height", s.length}};
+    case sim::ShapeKind::kSphere: return {{"radius", s.radius}};
+    case sim::ShapeKind::kCapsule: return {{"radius", s.radius}, {"length", s.length}};
+  }
+  return nullptr;
+}
+
+nlohmann::json rgb(const sim::Rgb& c) { return {c.x(), c.y(), c.z()}; }
+
+// x y z qw qx qy qz
+nlohmann::json pose_json(const sim::Pose& T) {
+  const Eigen::Quaterniond q(T.linear());
+  const Eigen::Vector3d t = T.translation();
+  return {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+nlohmann::json vec_json(const robot::JointVector& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::json state_json(const robot::RobotState& s) {
+  return {{"left", vec_json(s.left)},
+          {"right", vec_json(s.right)},
+          {"head_pan", s.head_pan},
+          {"gripper", {s.gripper[0], s.gripper[1]}}};
+}
+
+// A step of the script the session runs, in order; plans expand into the others when they
+// start (they are planned from the state the robot is in by then).
+struct Action {
+  enum class Kind { explore, head, gripper, trajectory, plan };
+  Kind kind = Kind::head;
+  int frames = 0;     // explore
+  double angle = 0;   // head
+  Side side = Side::left;
+  GripperAction grip = GripperAction::close;
+  JointTrajectory trajectory;
+  std::string object;  // plan
+  bool grasp = false;  // plan
+  int group = -1;      // the plan this step came from (a failure drops the rest of it)
+  std::string label;
+};
+
+// The samples from `first` to `last` (inclusive) as a command: times from the first, which
+// stands for the start and is dropped so the spline begins where the arm is.
+JointTrajectory chunk_trajectory(const std::vector<planning::TimedWaypoint>& samples, Side side) {
+  JointTrajectory t;
+  if (samples.empty()) return t;
+  const double t0 = samples.front().t;
+  for (const auto& s : samples) {
+    if (s.t - t0 <= 1e-9) continue;
+    t.arm(side).push_back({s.t - t0, s.q});
+  }
+  return t;
+}
+
+}  // namespace
+
+SimScript parse_sim_script(const std::string& text) {
+  SimScript s;
+  const auto named = [&](std::string_view prefix, SimScript::Kind kind) {
+    if (text.rfind(prefix, 0) != 0) return false;
+    s.kind = kind;
+    s.object = text.substr(prefix.size());
+    if (s.object.empty()) {
+      throw InputError("--script", fmt::format("'{}' needs an object name ({}NAME)", text, prefix));
+    }
+    return true;
+  };
+  if (text == "explore") {
+    s.kind = SimScript::Kind::explore;
+  } else if (text == "demo") {
+    s.kind = SimScript::Kind::demo;
+  } else if (!named("poke:", SimScript::Kind::poke) && !named("grasp:", SimScript::Kind::grasp)) {
+    throw InputError("--script", fmt::format("unknown script '{}' (explore, poke:NAME, grasp:NAME or demo)", text));
+  }
+  return s;
+}
+
+namespace {
+
+// An unknown object name is bad input: an InputError listing the scene's objects.
+void check_script_object(const sim::Scene& scene, const SimScript& script) {
+  if (script.object.empty()) return;
+  std::string names;
+  for (const auto& o : scene.objects) {
+    if (o.name == script.object) return;
+    if (!names.empty()) names.append(", ");
+    names.append(o.name);
+  }
+  throw InputError("--script", fmt::format("no object '{}' in {} (objects: {})", script.object, scene.source, names));
+}
+
+}  // namespace
+
+struct SimSession::Impl {
+  Impl(engine::Context& context, const sim::Scene& scene_in, const SimScript& script, std::optional<int> forced)
+      : scene(scene_in),
+        robot(scene),
+        renderer(context, scene, robot.model()),
+        planner(robot.model()),
+        forced_frames(forced) {
+    planning::quiet_ompl_logging();
+    planning::seed_ompl(1);
+    const int explore_frames = forced.value_or(kSimExploreFrames);
+    switch (script.kind) {
+      case SimScript::Kind::explore:
+        queue.push_back({.kind = Action::Kind::explore, .frames = explore_frames, .label = "explore"});
+        break;
+      case SimScript::Kind::poke:
+      case SimScript::Kind::grasp:
+        check_script_object(scene, script);
+        queue.push_back({.kind = Action::Kind::plan,
+                         .object = script.object,
+                         .grasp = script.kind == SimScript::Kind::grasp,
+                         .label = std::string(script.kind == SimScript::Kind::grasp ? "grasp " : "poke ") +
+                                  script.object});
+        break;
+      case SimScript::Kind::demo:
+        queue.push_back({.kind = Action::Kind::explore, .frames = kSimExploreFrames, .label = "explore"});
+        queue.push_back({.kind = Action::Kind::head, .angle = 0, .label = "head to 0"});
+        for (const auto& o : scene.objects) {
+          queue.push_back({.kind = Action::Kind::plan, .object = o.name, .label = "poke " + o.name});
+        }
+        break;
+    }
+  }
+
+  // The scene with every object where the physics has it now (for planning).
+  sim::Scene current_scene() const {
+    sim::Scene s = scene;
+    for (std::size_t i = 0; i < s.objects.size(); ++i) s.objects[i].T_world_object = robot.world().object_pose(i);
+    return s;
+  }
+
+  void log_command(const std::string& label, const std::string& result) {
+    commands.push_back({{"frame", frame_index}, {"time", robot.time()}, {"command", label}, {"result", result}});
+  }
+
+  void fail_group(int group) {
+    std::erase_if(queue, [&](const Action& a) { return group >= 0 && a.group == group; });
+  }
+
+  // Plans a poke or grasp from the current state and puts its commands at the front.
+  void expand_plan(const Action& a) {
+    const sim::Scene now = current_scene();
+    const std::size_t index = *robot.world().find_object(a.object);
+    planning::PlanRequest request;
+    request.target = planning::estimate_from_object(now.objects[index]);
+    request.current = robot.joint_state().position;
+    request.T_world_camera = renderer.head_camera_pose(request.current.head_pan);
+    request.allow_grasp = a.grasp;
+    const planning::PlanningScene ps = planning::planning_scene_from(now, a.object);
+    const auto t0 = std::chrono::steady_clock::now();
+    const planning::PlanOutcome outcome = planner.plan(ps, request);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!outcome.ok()) {
+      const std::string why = fmt::format("{}: {}", planning::to_string(outcome.failure().reason), outcome.failure().detail);
+      log_command(a.label, "planning failed: " + why);
+      if (!demo_mode) throw std::runtime_error(fmt::format("{}: planning failed: {}", a.label, why));
+      std::fprintf(stdout, "%s: planning failed (%s); skipped\n", a.label.c_str(), why.c_str());
+      return;
+    }
+    const planning::ManipulationPlan& plan = outcome.plan();
+    if (a.grasp && plan.kind != planning::PlanKind::grasp) {
+      std::fprintf(stdout, "%s: no grasp fits, the planner chose a poke (%s)\n", a.label.c_str(),
+                   plan.timings.search.c_str());
+    }
+    std::fprintf(stdout, "%s: %s with the %s arm, %.1f s (planned in %.0f ms)\n", a.label.c_str(),
+                 planning::to_string(plan.kind), robot::to_string(plan.arm), plan.duration(), ms);
+    std::fflush(stdout);
+    log_command(a.label, fmt::format("planned: {} with the {} arm, {:.2f} s", planning::to_string(plan.kind),
+                                     robot::to_string(plan.arm), plan.duration()));
+    const int group = next_group++;
+    std::vector<Action> steps;
+    const Side side = plan.arm;
+    // Poke with the fingers closed; a grasp approaches with them open.
+    steps.push_back({.kind = Action::Kind::gripper,
+                     .side = side,
+                     .grip = plan.kind == planning::PlanKind::poke ? GripperAction::close : GripperAction::open,
+                     .group = group,
+                     .label = std::string("gripper ") + (plan.kind == planning::PlanKind::poke ? "close" : "open")});
+    std::vector<planning::TimedWaypoint> chunk;
+    std::string chunk_label;
+    const auto flush = [&] {
+      if (chunk.size() >= 2) {
+        steps.push_back({.kind = Action::Kind::trajectory,
+                         .trajectory = chunk_trajectory(chunk, side),
+                         .group = group,
+                         .label = chunk_label});
+      }
+      chunk.clear();
+      chunk_label.clear();
+    };
+    for (const planning::PlanSegment& s : plan.segments) {
+      if (s.kind == planning::SegmentKind::close_gripper) {
+        flush();
+        steps.push_back({.kind = Action::Kind::gripper, .side = side, .grip = GripperAction::close, .group = group,
+                         .label = "gripper close"});
+        continue;
+      }
+      for (const auto& w : s.samples) {
+        if (!chunk.empty() && w.t <= chunk.back().t) continue;
+        chunk.push_back(w);
+      }
+      if (!chunk_label.empty()) chunk_label.push_back('+');
+      chunk_label.append(planning::to_string(s.kind));
+    }
+    flush();
+    queue.insert(queue.begin(), steps.begin(), steps.end());
+  }
+
+  // Starts the next queued command when the robot is idle.
+  void drive() {
+    if (exploring) {
+      if (frame_index < explore_end) {
+        if (!robot.poll().running()) {
+          explore_target = -explore_target;
+          const auto r = robot.head_pan(explore_target);
+          if (!r.ok()) throw std::runtime_error(fmt::format("explore: head pan refused: {}", r.detail));
+        }
+        return;
+      }
+      exploring = false;
+      if (robot.poll().running()) robot.stop();
+      log_command("explore", "done");
+    }
+    while (!robot.poll().running() && !queue.empty()) {
+      Action a = std::move(queue.front());
+      queue.pop_front();
+      hardware::CommandResult r;
+      switch (a.kind) {
+        case Action::Kind::explore:
+          exploring = true;
+          explore_end = frame_index + a.frames;
+          explore_target = -kExploreAmplitude;
+          drive();
+          return;
+        case Action::Kind::plan: expand_plan(a); continue;
+        case Action::Kind::head: r = robot.head_pan(a.angle); break;
+        case Action::Kind::gripper: r = robot.gripper(a.side, a.grip); break;
+        case Action::Kind::trajectory: r = robot.send_trajectory(a.trajectory); break;
+      }
+      if (!r.ok()) {
+        log_command(a.label, fmt::format("refused: {}: {}", hardware::to_string(r.error), r.detail));
+        std::fprintf(stdout, "%s refused: %s: %s\n", a.label.c_str(), hardware::to_string(r.error), r.detail.c_str());
+        fail_group(a.group);
+        continue;
+      }
+      running_label = a.label;
+      running_group = a.group;
+      log_command(a.label, "started");
+      return;
+    }
+  }
+
+  // After the physics step: report a command that ended badly.
+  void check_finished() {
+    const hardware::CommandStatus st = robot.poll();
+    if (running_label.empty() || st.state != hardware::CommandStatus::State::finished) return;
+    if (st.result.ok()) {
+      log_command(running_label, "done");
+    } else {
+      const std::string why = fmt::format("{}: {}", hardware::to_string(st.result.error), st.result.detail);
+      log_command(running_label, "failed: " + why);
+      std::fprintf(stdout, "%s failed: %s\n", running_label.c_str(), why.c_str());
+      fail_group(running_group);
+    }
+    running_label.clear();
+  }
+
+  void record_state() {
+    const auto poses = robot.world().object_poses();
+    for (std::size_t i = 0; i < poses.size(); ++i) object_poses[i].push_back(pose_json(poses[i]));
+    const hardware::JointState js = robot.joint_state();
+    nlohmann::json j = state_json(js.position);
+    j["frame"] = frame_index;
+    j["time"] = js.time;
+    j["velocity"] = state_json(js.velocity);
+    joint_frames.push_back(std::move(j));
+  }
+
+  bool step(const std::function<void(const SimRecord&)>& sink) {
+    if (object_poses.empty()) object_poses.resize(scene.objects.size());
+    const auto r0 = std::chrono::steady_clock::now();
+    SimState state;
+    state.object_poses = robot.world().object_poses();
+    state.robot = robot.world().robot_positions();
+    state.frame_index = static_cast<std::uint32_t>(frame_index);
+    const SimFrame frame = renderer.render(state);
+    const auto r1 = std::chrono::steady_clock::now();
+    render_ms += std::chrono::duration<double, std::milli>(r1 - r0).count();
+    record_state();
+    sink(SimRecord{frame_index, robot.time(), &frame});
+    frame_times.push_back(robot.time());
+
+    const auto p0 = std::chrono::steady_clock::now();
+    drive();
+    robot.advance(kSimFrameSeconds);
+    check_finished();
+    physics_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count();
+    ++frame_index;
+
+    if (forced_frames) return frame_index < *forced_frames;
+    const bool idle = !exploring && queue.empty() && !robot.poll().running();
+    if (!idle) {
+      settle = 0;
+    } else {
+      ++settle;
+    }
+    return settle < kSettleFrames && frame_index < kMaxFrames;
+  }
+
+  sim::Scene scene;
+  hardware::SimRobot robot;
+  SceneRenderer renderer;
+  planning::ManipulationPlanner planner;
+  std::optional<int> forced_frames;
+  bool demo_mode = false;
+  std::deque<Action> queue;
+  bool exploring = false;
+  int explore_end = 0;
+  double explore_target = kExploreAmplitude;
+  std::string running_label;
+  int running_group = -1;
+  int next_group = 0;
+  int frame_index = 0;
+  int settle = 0;
+  double render_ms = 0, physics_ms = 0;
+  std::vector<double> frame_times;
+  std::vector<std::vector<nlohmann::json>> object_poses;
+  std::vector<nlohmann::json> joint_frames;
+  std::vector<nlohmann::json> commands;
+};
+
+SimSession::SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
+                       std::optional<int> frames)
+    : impl_(std::make_unique<Impl>(context, scene, script, frames)) {
+  impl_->demo_mode = script.kind == SimScript::Kind::demo;
+}
+SimSession::~SimSession() = default;
+
+bool SimSession::step(const std::function<void(const SimRecord&)>& sink) { return impl_->step(sink); }
+const sim::Scene& SimSession::scene() const { return impl_->scene; }
+const Intrinsics& SimSession::intrinsics() const { return impl_->renderer.intrinsics(); }
+double SimSession::render_ms() const { return impl_->render_ms; }
+double SimSession::physics_ms() const { return impl_->physics_ms; }
+
+std::string SimSession::objects_json() const {
+  nlohmann::json out;
+  out["scene"] = impl_->scene.source;
+  out["frame_seconds"] = kSimFrameSeconds;
+  out["pose_format"] = "T_world_object per frame: x y z (m), qw qx qy qz";
+  out["frame_times"] = impl_->frame_times;
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < impl_->scene.objects.size(); ++i) {
+    const sim::SceneObject& o = impl_->scene.objects[i];
+    nlohmann::json j;
+    j["name"] = o.name;
+    j["id"] = object_mask_id(i);
+    // Bounding box in the object's frame.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    nlohmann::json parts = nlohmann::json::array();
+    for (const sim::Part& p : o.parts) {
+      for (int axis = 0; axis < 3; ++axis) {
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+        hi[axis] = std::max(hi[axis], sim::support_point(p.shape, p.T_object_part, e)[axis]);
+        lo[axis] = std::min(lo[axis], sim::support_point(p.shape, p.T_object_part, -e)[axis]);
+      }
+      parts.push_back({{"shape", shape_name(p.shape.kind)},
+                       {"size", shape_size(p.shape)},
+                       {"colour", rgb(p.appearance.color)},
+                       {"pose_in_object", pose_json(p.T_object_part)}});
+    }
+    j["shape"] = o.parts.size() == 1 ? shape_name(o.parts.front().shape.kind) : "compound";
+    const Eigen::Vector3d size = hi - lo;
+    j["size"] = {size.x(), size.y(), size.z()};  // bounding box edge lengths, object frame (m)
+    j["colour"] = rgb(o.parts.front().appearance.color);
+    j["mass"] = o.mass;
+    j["parts"] = parts;
+    j["poses"] = impl_->object_poses.empty() ? nlohmann::json::array() : nlohmann::json(impl_->object_poses[i]);
+    objects.push_back(std::move(j));
+  }
+  out["objects"] = std::move(objects);
+  return out.dump(1) + "\n";
+}
+
+std::string SimSession::robot_json() const {
+  const robot::RobotModel& m = impl_->robot.model();
+  nlohmann::json out;
+  out["frame_seconds"] = kSimFrameSeconds;
+  out["joints"] = {{"left", m.arm(Side::left).joint_names},
+                   {"right", m.arm(Side::right).joint_names},
+                   {"head_pan", "head_pan"},
+                   {"gripper", "finger joint position per side [left, right] (m, 0 = closed)"}};
+  out["frames"] = impl_->joint_frames;
+  out["commands"] = impl_->commands;
+  return out.dump(1) + "\n";
+}
+
+namespace {
+
+std::string matrix_text(const Eigen::Matrix4d& m) {
+  std::string s;
+  for (int r = 0; r < 4; ++r) {
+    s += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g}\n", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
+  }
+  return s;
+}
+
+void write_frame(const std::filesystem::path& out, const SimRecord& r) {
+  const SimFrame& f = *r.frame;
+  const std::string stem = fmt::format("frame-{:06d}", r.index);
+  cv::Mat rgba(f.rgba.height, f.rgba.width, CV_8UC4, const_cast<std::uint32_t*>(f.rgba.pixels.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  io::write_image_atomic(out / (stem + ".color.png"), bgr);
+  cv::Mat depth(f.depth_mm.height, f.depth_mm.width, CV_16UC1, const_cast<std::uint16_t*>(f.depth_mm.pixels.data()));
+  io::write_image_atomic(out / (stem + ".depth.png"), depth);
+  cv::Mat mask(f.mask.height, f.mask.width, CV_16UC1);
+  for (int y = 0; y < f.mask.height; ++y) {
+    for (int x = 0; x < f.mask.width; ++x) {
+      mask.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(std::min<std::uint32_t>(f.mask.at(x, y), 65535u));
+    }
+  }
+  io::write_image_atomic(out / (stem + ".mask.png"), mask);
+  io::write_text_atomic(out / (stem + ".pose.txt"), matrix_text(f.T_world_camera.matrix()));
+}
+
+}  // namespace
+
+void run_sim(const SimOptions& o) {
+  const SimScript script = parse_sim_script(o.script);
+  if (o.frames && *o.frames < 1) throw InputError("--frames", "must be at least 1");
+  const sim::Scene scene = o.scene ? sim::load_scene(*o.scene) : sim::default_scene();
+  check_script_object(scene, script);
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec || !std::filesystem::is_directory(o.out)) throw InputError(o.out, "cannot create the output folder");
+
+  engine::Context context;
+  SimSession session(context, scene, script, o.frames);
+  const Intrinsics& k = session.intrinsics();
+  io::write_text_atomic(o.out / "camera-intrinsics.txt",
+                        fmt::format("{:.9g} 0 {:.9g}\n0 {:.9g} {:.9g}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy));
+  const bool tty = isatty(fileno(stdout)) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  int frames = 0;
+  bool more = true;
+  while (more) {
+    more = session.step([&](const SimRecord& r) { write_frame(o.out, r); });
+    ++frames;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (tty || frames % 20 == 0 || !more) {
+      std::fprintf(stdout, "%sframe %d  %.1f fps%s", tty ? "\r" : "", frames, frames / elapsed, tty ? "\033[K" : "\n");
+      std::fflush(stdout);
+    }
+  }
+  if (tty) std::fprintf(stdout, "\n");
+  io::write_text_atomic(o.out / "objects.json", session.objects_json());
+  io::write_text_atomic(o.out / "robot.json", session.robot_json());
+  fmt::print("{} frames ({:.1f} s simulated); wrote {}\n", frames, frames * kSimFrameSeconds, o.out.string());
+}
+
+}  // namespace slamm

@@ -1,0 +1,88 @@
+// `slamm sim`: runs the simulated world (robot/hardware SimRobot over MuJoCo, host/sim's GPU
+// head camera) under a script and records a frame-folder data set (host/io/frame_folder.h):
+//   camera-intrinsics.txt, frame-NNNNNN.{color,depth,pose}.txt/png as `slamm fuse` reads them,
+//   frame-NNNNNN.mask.png   16-bit instance ids (host/sim/scene_renderer.h: 0 = background,
+//                           1..N = objects in scene order, 1000 + l = robot link l)
+//   objects.json            per object: name, mask id, shape, size, colour, world pose per frame
+//   robot.json              joint names; positions (and velocities) per frame; commands run
+// The camera runs at 20 FPS: each frame the physics advances 50 ms while the robot executes
+// its current command.
+//
+// Scripts: `explore` pans the head over the table; `poke:NAME` plans a poke of the object
+// (robot/planning) and executes it; `grasp:NAME` a grasp with its view trajectory; `demo`
+// explores, then pokes each object once.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/context.h"
+#include "host/sim/scene_renderer.h"
+#include "robot/sim/scene.h"
+
+namespace slamm {
+
+inline constexpr double kSimFrameSeconds = 0.05;  // 20 FPS
+inline constexpr int kSimExploreFrames = 240;     // the paper's sequences: 200-300 frames
+
+struct SimScript {
+  enum class Kind { explore, poke, grasp, demo };
+  Kind kind = Kind::explore;
+  std::string object;  // poke / grasp
+};
+
+// "explore", "poke:NAME", "grasp:NAME" or "demo"; throws InputError naming --script.
+SimScript parse_sim_script(const std::string& text);
+
+struct SimOptions {
+  std::optional<std::filesystem::path> scene;  // default: the embedded default scene
+  std::filesystem::path out;
+  std::optional<int> frames;  // default: explore 240, a plan until it ends and settles
+  std::string script = "explore";
+};
+
+// Runs the job; prints a progress line; throws InputError / SceneError / std::runtime_error
+// with one-line messages on bad input.
+void run_sim(const SimOptions& options);
+
+// One recorded frame as the session hands it to its sink.
+struct SimRecord {
+  int index = 0;
+  double time = 0;  // simulated seconds
+  const SimFrame* frame = nullptr;
+};
+
+// The simulated world under a script, one camera frame at a time (for run_sim and the bench).
+class SimSession {
+ public:
+  // Checks the script against the scene (unknown object names throw InputError). With
+  // `frames`, exactly that many frames (explore pans for all of them); without, the script
+  // runs to its end (explore: 240 frames; plans: until executed) plus 1 s of settling.
+  SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
+             std::optional<int> frames = std::nullopt);
+  ~SimSession();
+  SimSession(const SimSession&) = delete;
+  SimSession& operator=(const SimSession&) = delete;
+
+  // Renders the current state (frame `index`), hands it to `sink`, then drives the script and
+  // advances the physics by one frame. Returns false after the last frame.
+  bool step(const std::function<void(const SimRecord&)>& sink);
+
+  const sim::Scene& scene() const;
+  const Intrinsics& intrinsics() const;
+  // JSON text of objects.json / robot.json for the frames stepped so far.
+  std::string objects_json() const;
+  std::string robot_json() const;
+  double render_ms() const;   // wall time spent rendering (incl. read-back), all frames
+  double physics_ms() const;  // wall time spent in physics and planning, all frames
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace slamm
