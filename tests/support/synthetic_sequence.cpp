@@ -20,8 +20,24 @@ Scene fixed_scene() {
   return s;
 }
 
-double wall_depth(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) {
-  return dir.z() > 0 ? (2.2 - origin.z()) / dir.z() : -1;
+// The first hit along origin + t dir (t is camera z: dir has camera-z component 1) with the
+// floor, the wall or a sphere, intersected in closed form; 0 for none. (Sphere tracing took
+// hundreds of steps on rays grazing the floor and gave up, and its fallback - the wall plane,
+// below the floor - put phantom, view-dependent points into the data.)
+double first_hit(const Scene& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir) {
+  double best = 0;
+  const auto keep = [&](double t) {
+    if (t > 1e-6 && (best == 0 || t < best)) best = t;
+  };
+  if (dir.y() > 0) keep((0.3 - origin.y()) / dir.y());
+  if (dir.z() > 0) keep((2.2 - origin.z()) / dir.z());
+  for (const auto& sphere : scene.spheres) {
+    const Eigen::Vector3d oc = origin - sphere.c;
+    const double a = dir.squaredNorm(), b = dir.dot(oc), c = oc.squaredNorm() - sphere.r * sphere.r;
+    const double disc = b * b - a * c;
+    if (disc >= 0) keep((-b - std::sqrt(disc)) / a);
+  }
+  return best;
 }
 
 }  // namespace
@@ -48,21 +64,7 @@ SyntheticSequence write_synthetic_sequence(const std::filesystem::path& folder, 
       for (int x = 0; x < width; ++x) {
         const Eigen::Vector3d ray_c((x - double{k.cx}) / double{k.fx}, (y - double{k.cy}) / double{k.fy}, 1.0);
         const Eigen::Vector3d dir = pose.linear() * ray_c;  // world direction with camera z = 1
-        // March the exact SDF along the ray (sphere tracing) in camera-z units.
-        double t = 0.2, z = 0;
-        for (int it = 0; it < 200 && t < 4.0; ++it) {
-          const Eigen::Vector3d p = pose.translation() + t * dir;
-          const double d = std::min(scene.sdf(p), 2.2 - p.z());
-          if (d < 1e-5) {
-            z = t;
-            break;
-          }
-          t += d / dir.norm();
-        }
-        if (z == 0) {
-          const double w = wall_depth(pose.translation(), dir);
-          z = w > 0 ? w : 0;
-        }
+        const double z = first_hit(scene, pose.translation(), dir);
         const Eigen::Vector3d p = pose.translation() + z * dir;
         depth.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(std::lround(z * 1000.0));
         const double shade = 0.5 + 0.35 * std::sin(p.x() * 23.0) * std::cos(p.z() * 19.0 + p.y() * 17.0);
