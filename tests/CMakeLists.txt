@@ -4,6 +4,11 @@
 # and any error it reports fails the test.
 include(GoogleTest)
 
+# fresh_seed(): shared by the host and the robot test support, so it depends on neither.
+add_library(slamm_test_seed STATIC support/seed.cpp)
+target_include_directories(slamm_test_seed PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slamm_test_seed PUBLIC GTest::gtest PRIVATE slamm_warnings)
+
 add_library(slamm_test_support STATIC
   support/analytic_scene.cpp
   support/cli.cpp
@@ -17,7 +22,7 @@ target_include_directories(slamm_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slamm_test_support PUBLIC
   SLAMM_SHARED_DATA_DIR="${SLAMM_SHARED_DATA_DIR}"
   SLAMM_BINARY="$<TARGET_FILE:slamm>")
-target_link_libraries(slamm_test_support PUBLIC slamm_host GTest::gtest GTest::gtest_main PRIVATE slamm_warnings)
+target_link_libraries(slamm_test_support PUBLIC slamm_host slamm_test_seed GTest::gtest GTest::gtest_main PRIVATE slamm_warnings)
 add_dependencies(slamm_test_support slamm)
 
 set(SLAMM_TEST_ENV "SLAMM_VALIDATION=require")
@@ -84,10 +89,10 @@ endforeach()
 target_compile_definitions(test_robot_description PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The simulated robot (robot/sim with Baxter in MuJoCo) and the hardware interface
 # (robot/hardware). These link no host code, so they build without the engine and shaders.
-add_library(slamm_robot_test_support STATIC robot/support/arm_motion.cpp robot/support/seed.cpp)
+add_library(slamm_robot_test_support STATIC robot/support/arm_motion.cpp)
 target_include_directories(slamm_robot_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_robot_test_support
-  PUBLIC GTest::gtest slamm_sim_robot
+  PUBLIC GTest::gtest slamm_sim_robot slamm_test_seed
   PRIVATE slamm_warnings)
 function(slamm_robot_test name labels)
   add_executable(${name} ${ARGN})

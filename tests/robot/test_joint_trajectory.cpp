@@ -7,7 +7,7 @@
 #include <random>
 
 #include "robot/hardware/joint_trajectory.h"
-#include "tests/robot/support/seed.h"
+#include "tests/support/seed.h"
 
 namespace slamm::hardware {
 namespace {
@@ -29,7 +29,7 @@ std::vector<ArmWaypoint> random_waypoints(std::mt19937& rng, int n, double first
 }
 
 TEST(JointTrajectory, PassesThroughEveryWaypointAndRestsAtTheEnds) {
-  std::mt19937 rng(test::robot_test_seed());
+  std::mt19937 rng(test::fresh_seed());
   for (double first : {0.0, 0.4}) {
     const JointVector start = JointVector::Constant(0.1);
     const auto w = random_waypoints(rng, 12, first);
@@ -49,7 +49,7 @@ TEST(JointTrajectory, PassesThroughEveryWaypointAndRestsAtTheEnds) {
 }
 
 TEST(JointTrajectory, StaysBetweenNeighbouringWaypointsWithConsistentDerivatives) {
-  std::mt19937 rng(test::robot_test_seed());
+  std::mt19937 rng(test::fresh_seed());
   const auto w = random_waypoints(rng, 20, 0.3);
   const ArmSpline spline(w, JointVector::Zero());
   const double h = 1e-6;

@@ -10,7 +10,7 @@
 #include "robot/kinematics/transforms.h"
 #include "robot/sim/physics_world.h"
 #include "robot/sim/scene_parser.h"
-#include "tests/robot/support/seed.h"
+#include "tests/support/seed.h"
 
 namespace slamm::sim {
 namespace {
@@ -30,7 +30,7 @@ Pose body_pose(const PhysicsWorld& world, const std::string& link) {
 // MuJoCo's own kinematics (mj_forward) of every link at random in-limit configurations against
 // slamm_robot's FK placed at the scene's robot pose.
 TEST(SimRobotModel, MujocoLinkPosesMatchForwardKinematics) {
-  std::mt19937 rng(test::robot_test_seed());
+  std::mt19937 rng(test::fresh_seed());
   const Scene scene = default_scene();
   PhysicsWorld world(scene);
   const robot::RobotModel& m = world.robot();

@@ -13,7 +13,7 @@
 #include "robot/kinematics/forward_kinematics.h"
 #include "robot/sim/scene_parser.h"
 #include "tests/robot/support/arm_motion.h"
-#include "tests/robot/support/seed.h"
+#include "tests/support/seed.h"
 
 namespace slamm::test {
 namespace {
@@ -83,7 +83,7 @@ Tracking follow(SimRobot& robot, const JointTrajectory& t) {
 }
 
 TEST(SimTracking, BothArmsFollowJointTrajectories) {
-  std::mt19937 rng(robot_test_seed());
+  std::mt19937 rng(fresh_seed());
   const sim::Scene scene = sim::default_scene();
   SimRobot robot(scene);
   const JointTrajectory t = random_trajectory(robot, rng, 3, scene.table.height);
@@ -152,7 +152,7 @@ TEST(SimTracking, HeadPansToTheTarget) {
 // the gripper and the head, recorded as the whole MuJoCo state every 10 steps.
 TEST(SimTracking, SameSeedReplaysBitForBit) {
   const sim::Scene scene = sim::default_scene();
-  const std::uint32_t seed = robot_test_seed();
+  const std::uint32_t seed = fresh_seed();
   auto record = [&](std::uint32_t s) {
     std::mt19937 rng(s);
     SimRobot robot(scene);
@@ -187,7 +187,7 @@ TEST(SimTracking, SameSeedReplaysBitForBit) {
 }
 
 TEST(SimTracking, SimulationSpeed) {
-  std::mt19937 rng(robot_test_seed());
+  std::mt19937 rng(fresh_seed());
   const sim::Scene scene = sim::default_scene();
   SimRobot robot(scene);
   const auto rate = [&](auto&& run) {

@@ -1,28 +1,12 @@
 #include "tests/support/random.h"
 
-#include <gtest/gtest.h>
-
-#include <algorithm>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <string>
 #include <vector>
 
 namespace slamm::test {
-
-std::uint32_t fresh_seed() {
-  std::uint32_t seed = 0;
-  if (const char* fixed = std::getenv("SLAMM_TEST_SEED")) {
-    seed = static_cast<std::uint32_t>(std::stoul(fixed));
-  } else {
-    seed = std::random_device{}();
-  }
-  ::testing::Test::RecordProperty("seed", std::to_string(seed));
-  std::printf("[ seed     ] SLAMM_TEST_SEED=%u\n", seed);
-  return seed;
-}
 
 Image<std::uint16_t> random_depth_mm(std::mt19937& rng, int width, int height) {
   std::uniform_real_distribution<float> u(0.0f, 1.0f);

@@ -5,16 +5,12 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
-#include <glm/vec4.hpp>
-
 #include <random>
 
 #include "host/core/image.h"
+#include "tests/support/seed.h"
 
 namespace slamm::test {
-
-// A new seed, recorded in the test's output (and in the XML report) for replay.
-std::uint32_t fresh_seed();
 
 // Raw uint16 depth of a random piecewise-planar scene in millimetres: Voronoi cells, each a
 // random slanted plane 0.4-5 m away, with 2 mm noise, 4 % holes and a few out-of-range values.

@@ -1,4 +1,4 @@
-#include "tests/robot/support/seed.h"
+#include "tests/support/seed.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 namespace slamm::test {
 
-std::uint32_t robot_test_seed() {
+std::uint32_t fresh_seed() {
   std::uint32_t seed = 0;
   if (const char* fixed = std::getenv("SLAMM_TEST_SEED")) {
     seed = static_cast<std::uint32_t>(std::stoul(fixed));
