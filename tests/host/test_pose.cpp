@@ -24,7 +24,8 @@ TEST(Pose, ExpMapGivesARotationOfTheTwistsAngleAboutItsAxis) {
     const Pose p = exp_se3(twist);
     EXPECT_TRUE(rigidity_problem(p.matrix(), 1e-9).empty());
     EXPECT_TRUE(p.linear().isApprox(Eigen::AngleAxisd(angle, axis).toRotationMatrix(), 1e-9));
-    EXPECT_NEAR(rotation_angle(p), angle, 1e-9);
+    // rotation_angle is the canonical angle in [0, pi]; |N(0, 1)| exceeds pi in 0.2 % of draws.
+    EXPECT_NEAR(rotation_angle(p), angle <= std::numbers::pi ? angle : 2 * std::numbers::pi - angle, 1e-9);
     // exp(t) = exp(t/2)^2: the translation follows the screw motion, not the twist's v.
     const Pose half = exp_se3(twist / 2);
     EXPECT_TRUE((half * half).matrix().isApprox(p.matrix(), 1e-9));
