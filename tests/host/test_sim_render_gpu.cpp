@@ -54,7 +54,10 @@ class SimRenderGpu : public test::GpuTest {
                                    int samples = 4000) {
     Agreement a;
     const auto& k = f.intrinsics;
-    constexpr double kDepthTolerance = 1e-3;
+    // 1 mm within any depth sensor's range (10 m); beyond it - the floor near the horizon,
+    // hundreds of metres out on some random poses - float ray-plane intersection is good to
+    // about 1e-5 of the distance (2 mm at 290 m with SLAMM_TEST_SEED=2183079469).
+    constexpr double kDepthTolerance = 1e-3, kRelativeTolerance = 1e-5, kSensorRange = 10.0;
     std::uniform_int_distribution<int> px(0, k.width - 1), py(0, k.height - 1);
     for (int sample = 0; sample < samples; ++sample) {
       const int x = px(rng), y = py(rng);
@@ -64,12 +67,14 @@ class SimRenderGpu : public test::GpuTest {
       const std::uint32_t gpu_id = mask_at(f, x, y);
       const auto agrees = [&](const reference::SimPixel& r) {
         return r.hit == (gpu_depth > 0) && r.id == gpu_id &&
-               std::abs(r.depth - gpu_depth) < kDepthTolerance;
+               std::abs(r.depth - gpu_depth) < std::max(kDepthTolerance, kRelativeTolerance * r.depth);
       };
       if (agrees(ref)) {
         if (ref.hit) {
           ++a.hits;
-          a.max_depth_error = std::max(a.max_depth_error, std::abs(ref.depth - gpu_depth));
+          if (ref.depth < kSensorRange) {
+            a.max_depth_error = std::max(a.max_depth_error, std::abs(ref.depth - gpu_depth));
+          }
           const std::uint32_t rgba = f.rgba.at(x, y);
           for (int c = 0; c < 3; ++c) {
             const double gpu_c = static_cast<double>((rgba >> (8 * c)) & 0xffu);
