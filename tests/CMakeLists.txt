@@ -22,7 +22,7 @@ target_include_directories(slamm_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slamm_test_support PUBLIC
   SLAMM_SHARED_DATA_DIR="${SLAMM_SHARED_DATA_DIR}"
   SLAMM_BINARY="$<TARGET_FILE:slamm>")
-target_link_libraries(slamm_test_support PUBLIC slamm_host slamm_test_seed GTest::gtest GTest::gtest_main PRIVATE slamm_warnings)
+target_link_libraries(slamm_test_support PUBLIC slamm_host slamm_test_seed nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main PRIVATE slamm_warnings)
 add_dependencies(slamm_test_support slamm)
 
 set(SLAMM_TEST_ENV "SLAMM_VALIDATION=require")
@@ -62,6 +62,7 @@ slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 find_program(NODE node)
 slamm_test(test_cli "e2e" e2e/test_cli.cpp)
 slamm_test(test_fuse_cli "e2e" e2e/test_fuse_cli.cpp)
+slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 foreach(t test_mesh_export test_fuse_cli)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"

@@ -17,14 +17,11 @@ namespace slamm {
 namespace {
 
 using test::expect_one_line_error;
+using test::read_json;
 using test::run_slamm;
 using test::TempDir;
 
 
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 TEST(FuseCli, TracksASyntheticSequenceAndWritesEveryOutput) {
   const TempDir data, out;

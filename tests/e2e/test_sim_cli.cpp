@@ -21,13 +21,10 @@ namespace slamm {
 namespace {
 
 using test::expect_one_line_error;
+using test::read_json;
 using test::run_slamm;
 using test::TempDir;
 
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 // The default scene with a small camera (same field of view), for runs of many frames.
 std::filesystem::path write_small_camera_scene(const TempDir& dir) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "tests/support/temp_dir.h"
 
@@ -46,6 +47,12 @@ CliResult run_slamm(const std::string& args, const std::string& env) {
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path.string());
+  return nlohmann::json::parse(in);
 }
 
 }  // namespace slamm::test

@@ -1,6 +1,9 @@
 // Runs the built `slamm` binary as a user would, capturing its exit status and both streams.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
 #include <string>
 
 namespace slamm::test {
@@ -19,5 +22,8 @@ CliResult run_slamm(const std::string& args, const std::string& env = "");
 // The CLI's error contract: a non-zero exit (not a crash), exactly one line on stderr,
 // "slamm: error: ..." naming `needle`.
 void expect_one_line_error(const CliResult& r, const std::string& needle);
+
+// A JSON file the CLI wrote (metrics.json, objects.json, ...), parsed; throws when unreadable.
+nlohmann::json read_json(const std::filesystem::path& path);
 
 }  // namespace slamm::test
