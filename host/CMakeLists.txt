@@ -53,4 +53,5 @@ target_link_libraries(slamm_host PUBLIC slamm_sim slamm_robot)
 # `slamm sim` (pipeline/sim_job) drives the simulated Baxter and plans its pokes and grasps.
 target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
 
+add_subdirectory(discovery)
 add_subdirectory(app)

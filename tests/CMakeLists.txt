@@ -124,3 +124,5 @@ gtest_discover_tests(test_collision_geometry DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "unit" ENVIRONMENT "${SLAMM_TEST_ENV}")
 add_test(NAME test_manipulation_planning COMMAND test_manipulation_planning)
 set_tests_properties(test_manipulation_planning PROPERTIES LABELS "unit" ENVIRONMENT "${SLAMM_TEST_ENV}")
+# Appearance discovery (host/discovery -> slamm_discovery).
+add_subdirectory(discovery)

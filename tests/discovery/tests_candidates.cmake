@@ -1,0 +1,1 @@
+# tests of candidates, evaluation, FH and slamm discover

@@ -1,0 +1,1 @@
+# tests of the spectral superpixels and GBH
