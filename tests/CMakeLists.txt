@@ -108,8 +108,14 @@ slamm_robot_test(test_sim_grasp "unit" robot/test_sim_grasp.cpp)
 slamm_robot_test(test_sim_tracking "unit" robot/test_sim_tracking.cpp)
 slamm_robot_test(test_robot_safety "unit" robot/test_robot_safety.cpp)
 slamm_robot_test(test_joint_trajectory "unit" robot/test_joint_trajectory.cpp)
+# Plans executed on the simulated robot (every object of the default scene: ~15 s in the dev
+# preset, so unit).
+slamm_robot_test(test_plan_execution "unit" robot/test_plan_execution.cpp)
+target_link_libraries(test_plan_execution PRIVATE slamm_planning)
 # The simulated head camera (host/sim): GPU ray tracing of the scene and the depth noise model.
 slamm_test(test_sim_render_gpu "gpu" host/test_sim_render_gpu.cpp)
+# The paper decal: no physics body, and its pixels unchanged by a poke of the object nearest it.
+slamm_test(test_sim_decal_gpu "gpu" host/test_sim_decal_gpu.cpp)
 # Manipulation planning (robot/planning -> slamm_planning): exact convex distances, the arm's
 # collision checker, grasp/poke generation, OMPL plans on the default scene, timing. These link
 # GoogleTest directly instead of going through slamm_test: its support library brings in

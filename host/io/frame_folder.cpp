@@ -62,6 +62,17 @@ Intrinsics read_intrinsics(const std::filesystem::path& path) {
   return k;
 }
 
+double read_frame_rate(const std::filesystem::path& path) {
+  const std::vector<double> values = read_numbers(path);
+  if (values.size() != 1) {
+    throw InputError(path, fmt::format("expected one number (the frame rate in Hz), found {}", values.size()));
+  }
+  if (!std::isfinite(values[0]) || values[0] <= 0) {
+    throw InputError(path, fmt::format("frame rate {} Hz: must be positive and finite", values[0]));
+  }
+  return values[0];
+}
+
 Pose read_pose_matrix(const std::filesystem::path& path) {
   const std::vector<double> values = read_numbers(path);
   if (values.size() != 16) {
@@ -94,6 +105,9 @@ FrameFolder::FrameFolder(const std::filesystem::path& folder, double depth_scale
   const auto first = read_depth_png(depth_path(0));
   intrinsics_.width = first.width;
   intrinsics_.height = first.height;
+  // Without the file the folder is 7-Scenes-like: 30 Hz. A simulated data set records at the
+  // scene camera's rate and says so, or its trajectory's times would be off by that ratio.
+  if (std::filesystem::exists(folder / kFrameRateFile, ec)) rate_ = read_frame_rate(folder / kFrameRateFile);
 
   // Poses are all-or-nothing: a folder where some frames lack one is a broken copy, and a
   // trajectory with holes would silently skew every metric computed against it.
@@ -137,7 +151,7 @@ RgbdFrame FrameFolder::load(std::size_t i) const {
   frame.depth = read_depth_png(depth_path(i));
   frame.rgba = read_colour_image(colour_path(i));
   // The frame number, not the position in the folder, so that gaps in a subset keep their time.
-  frame.timestamp = std::stod(frame.id) / kFrameFolderRate;
+  frame.timestamp = std::stod(frame.id) / rate_;
   frame.ground_truth = ground_truth(i);
   check_frame_images(frame, intrinsics_, depth_path(i), colour_path(i));
   return frame;

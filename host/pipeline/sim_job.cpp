@@ -15,11 +15,13 @@
 
 #include "host/core/input_error.h"
 #include "host/io/atomic_file.h"
+#include "host/io/frame_folder.h"
 #include "host/io/image_io.h"
 #include "host/sim/render_world.h"
 #include "robot/hardware/sim_robot.h"
 #include "robot/planning/joint_space_planner.h"
 #include "robot/planning/manipulation_planner.h"
+#include "robot/planning/plan_commands.h"
 #include "robot/planning/planning_scene.h"
 #include "robot/sim/scene_parser.h"
 #include "robot/sim/shape_geometry.h"
@@ -92,19 +94,6 @@ struct Action {
   int group = -1;      // the plan this step came from (a failure drops the rest of it)
   std::string label;
 };
-
-// The samples from `first` to `last` (inclusive) as a command: times from the first, which
-// stands for the start and is dropped so the spline begins where the arm is.
-JointTrajectory chunk_trajectory(const std::vector<planning::TimedWaypoint>& samples, Side side) {
-  JointTrajectory t;
-  if (samples.empty()) return t;
-  const double t0 = samples.front().t;
-  for (const auto& s : samples) {
-    if (s.t - t0 <= 1e-9) continue;
-    t.arm(side).push_back({s.t - t0, s.q});
-  }
-  return t;
-}
 
 }  // namespace
 
@@ -225,40 +214,15 @@ struct SimSession::Impl {
                                      robot::to_string(plan.arm), plan.duration()));
     const int group = next_group++;
     std::vector<Action> steps;
-    const Side side = plan.arm;
-    // Poke with the fingers closed; a grasp approaches with them open.
-    steps.push_back({.kind = Action::Kind::gripper,
-                     .side = side,
-                     .grip = plan.kind == planning::PlanKind::poke ? GripperAction::close : GripperAction::open,
-                     .group = group,
-                     .label = std::string("gripper ") + (plan.kind == planning::PlanKind::poke ? "close" : "open")});
-    std::vector<planning::TimedWaypoint> chunk;
-    std::string chunk_label;
-    const auto flush = [&] {
-      if (chunk.size() >= 2) {
-        steps.push_back({.kind = Action::Kind::trajectory,
-                         .trajectory = chunk_trajectory(chunk, side),
-                         .group = group,
-                         .label = chunk_label});
-      }
-      chunk.clear();
-      chunk_label.clear();
-    };
-    for (const planning::PlanSegment& s : plan.segments) {
-      if (s.kind == planning::SegmentKind::close_gripper) {
-        flush();
-        steps.push_back({.kind = Action::Kind::gripper, .side = side, .grip = GripperAction::close, .group = group,
-                         .label = "gripper close"});
-        continue;
-      }
-      for (const auto& w : s.samples) {
-        if (!chunk.empty() && w.t <= chunk.back().t) continue;
-        chunk.push_back(w);
-      }
-      if (!chunk_label.empty()) chunk_label.push_back('+');
-      chunk_label.append(planning::to_string(s.kind));
+    for (planning::PlanCommand& c : planning::plan_commands(plan)) {
+      steps.push_back({.kind = c.kind == planning::PlanCommand::Kind::gripper ? Action::Kind::gripper
+                                                                              : Action::Kind::trajectory,
+                       .side = c.side,
+                       .grip = c.grip,
+                       .trajectory = std::move(c.trajectory),
+                       .group = group,
+                       .label = std::move(c.label)});
     }
-    flush();
     queue.insert(queue.begin(), steps.begin(), steps.end());
   }
 
@@ -348,7 +312,7 @@ struct SimSession::Impl {
 
     const auto p0 = std::chrono::steady_clock::now();
     drive();
-    robot.advance(kSimFrameSeconds);
+    robot.advance(sim_frame_seconds(scene));
     check_finished();
     physics_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count();
     ++frame_index;
@@ -401,7 +365,7 @@ double SimSession::physics_ms() const { return impl_->physics_ms; }
 std::string SimSession::objects_json() const {
   nlohmann::json out;
   out["scene"] = impl_->scene.source;
-  out["frame_seconds"] = kSimFrameSeconds;
+  out["frame_seconds"] = sim_frame_seconds(impl_->scene);
   out["pose_format"] = "T_world_object per frame: x y z (m), qw qx qy qz";
   out["frame_times"] = impl_->frame_times;
   nlohmann::json objects = nlohmann::json::array();
@@ -440,7 +404,7 @@ std::string SimSession::objects_json() const {
 std::string SimSession::robot_json() const {
   const robot::RobotModel& m = impl_->robot.model();
   nlohmann::json out;
-  out["frame_seconds"] = kSimFrameSeconds;
+  out["frame_seconds"] = sim_frame_seconds(impl_->scene);
   out["joints"] = {{"left", m.arm(Side::left).joint_names},
                    {"right", m.arm(Side::right).joint_names},
                    {"head_pan", "head_pan"},
@@ -495,6 +459,8 @@ void run_sim(const SimOptions& o) {
   const Intrinsics& k = session.intrinsics();
   io::write_text_atomic(o.out / "camera-intrinsics.txt",
                         fmt::format("{:.9g} 0 {:.9g}\n0 {:.9g} {:.9g}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy));
+  // Frame folders without it are read at 7-Scenes' 30 Hz (host/io/frame_folder.h).
+  io::write_text_atomic(o.out / io::kFrameRateFile, fmt::format("{:.9g}\n", scene.camera.fps));
   const bool tty = isatty(fileno(stdout)) != 0;
   const auto start = std::chrono::steady_clock::now();
   int frames = 0;
@@ -511,7 +477,7 @@ void run_sim(const SimOptions& o) {
   if (tty) std::fprintf(stdout, "\n");
   io::write_text_atomic(o.out / "objects.json", session.objects_json());
   io::write_text_atomic(o.out / "robot.json", session.robot_json());
-  fmt::print("{} frames ({:.1f} s simulated); wrote {}\n", frames, frames * kSimFrameSeconds, o.out.string());
+  fmt::print("{} frames ({:.1f} s simulated); wrote {}\n", frames, frames * sim_frame_seconds(scene), o.out.string());
 }
 
 }  // namespace slamm

@@ -1,12 +1,13 @@
 // `slamm sim`: runs the simulated world (robot/hardware SimRobot over MuJoCo, host/sim's GPU
 // head camera) under a script and records a frame-folder data set (host/io/frame_folder.h):
 //   camera-intrinsics.txt, frame-NNNNNN.{color,depth,pose}.txt/png as `slamm fuse` reads them,
+//   frame-rate.txt          the camera's rate in Hz, so that readers time the frames right
 //   frame-NNNNNN.mask.png   16-bit instance ids (host/sim/scene_renderer.h: 0 = background,
 //                           1..N = objects in scene order, 1000 + l = robot link l)
 //   objects.json            per object: name, mask id, shape, size, colour, world pose per frame
 //   robot.json              joint names; positions (and velocities) per frame; commands run
-// The camera runs at 20 FPS: each frame the physics advances 50 ms while the robot executes
-// its current command.
+// The camera runs at the scene camera's fps (20 in the default scene): each frame the physics
+// advances 1/fps (50 ms) while the robot executes its current command.
 //
 // Scripts: `explore` pans the head over the table; `poke:NAME` plans a poke of the object
 // (robot/planning) and executes it; `grasp:NAME` a grasp with its view trajectory; `demo`
@@ -26,7 +27,8 @@
 
 namespace slamm {
 
-inline constexpr double kSimFrameSeconds = 0.05;  // 20 FPS
+// Simulated seconds between camera frames: 1 / the scene camera's fps.
+inline double sim_frame_seconds(const sim::Scene& scene) { return 1.0 / scene.camera.fps; }
 inline constexpr int kSimExploreFrames = 240;     // the paper's sequences: 200-300 frames
 
 struct SimScript {

@@ -3,12 +3,7 @@
 namespace slamm {
 
 sim::Pose head_camera_pose(const sim::Scene& scene, const robot::HeadModel& head, double pan) {
-  // head.origin is the pan joint's frame (in the torso frame) at pan 0; turning about its axis
-  // by `pan` moves everything mounted on the head, the camera included.
-  const sim::Pose pan_in_torso =
-      head.origin * Eigen::AngleAxisd(pan, head.axis.normalized()) * head.origin.inverse();
-  return scene.T_world_torso * pan_in_torso * scene.T_world_torso.inverse() *
-         sim::camera_pose_in_world(scene);
+  return sim::camera_pose_in_world(scene, head, pan);
 }
 
 Intrinsics camera_intrinsics(const sim::Camera& c) {

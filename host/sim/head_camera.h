@@ -1,7 +1,7 @@
 // The simulated head camera's geometry: its pose in the world at a head pan angle, and its
-// intrinsics. The scene's camera mount (position and look-at in the torso frame) is the pose at
-// pan 0 - calibrated against the robot, as in the paper - and panning turns the mount about the
-// head_pan joint's axis, so the camera moves with the head as Baxter's screen camera does.
+// intrinsics. The pose is the robot description's RGB-D sensor on the head (head.rgbd_optical,
+// the one source: the planner uses it too) with the robot placed as the scene places it, so the
+// camera turns with the head; the intrinsics and noise are the scene's.
 #pragma once
 
 #include "host/core/intrinsics.h"

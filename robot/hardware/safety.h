@@ -12,19 +12,12 @@
 #include "robot/hardware/joint_trajectory.h"
 #include "robot/kinematics/forward_kinematics.h"
 #include "robot/kinematics/robot_model.h"
+#include "robot/kinematics/workspace.h"
 
 namespace slamm::hardware {
 
-// Where the end effector (each arm's gripper endpoint, the IK tool frame) may go. In the
-// robot's base frame, which stands level (Baxter's torso), so "height" is base z.
-struct Workspace {
-  Eigen::AlignedBox3d box;  // the endpoint stays inside
-  double table_top_z = 0;   // height of the table top
-  // The endpoint stays at least this far above the table top. The endpoint sits 2.5 mm above
-  // the fingertips of a gripper pointing down, so 5 mm lets a poke or grasp skim the table;
-  // negative values would allow the endpoint to dip below the top by that much.
-  double min_height_above_table = 0.005;
-};
+// Where the end effector may go: the planner's definition too (robot/kinematics/workspace.h).
+using Workspace = robot::Workspace;
 
 struct SafetyLimits {
   Workspace workspace;

@@ -23,6 +23,7 @@ add_library(slamm_robot STATIC
   ik_bench.cpp
   sampling.cpp
   transforms.cpp
+  workspace.cpp
   ${embedded_cpp})
 target_include_directories(slamm_robot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_robot

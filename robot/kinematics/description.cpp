@@ -298,6 +298,7 @@ void check_references(const Reader& r, const RobotDescription& d) {
   need_joint(d.head.pan_joint, JointType::revolute, "head.pan_joint");
   need_link(d.head.camera, "head.camera");
   need_link(d.head.camera_optical, "head.camera_optical");
+  need_link(d.head.rgbd_optical, "head.rgbd_optical");
 }
 
 // Reads {"left": ..., "right": ...} into an array indexed by Side.
@@ -342,10 +343,11 @@ RobotDescription parse_description(std::string_view text, const std::string& sou
   d.arms = read_sides<ArmDesc>(r, doc, "arms", read_arm);
   d.grippers = read_sides<GripperDesc>(r, doc, "grippers", read_gripper);
   const json& head = r.object(r.at(doc, "head", ""), "head");
-  r.only(head, {"pan_joint", "camera", "camera_optical"}, "head");
+  r.only(head, {"pan_joint", "camera", "camera_optical", "rgbd_optical"}, "head");
   d.head = {r.text(r.at(head, "pan_joint", "head"), "head.pan_joint"),
             r.text(r.at(head, "camera", "head"), "head.camera"),
-            r.text(r.at(head, "camera_optical", "head"), "head.camera_optical")};
+            r.text(r.at(head, "camera_optical", "head"), "head.camera_optical"),
+            r.text(r.at(head, "rgbd_optical", "head"), "head.rgbd_optical")};
   check_references(r, d);
   return d;
 }

@@ -111,6 +111,9 @@ struct HeadDesc {
   std::string pan_joint;
   std::string camera;          // link, URDF convention
   std::string camera_optical;  // link, x right, y down, z forward
+  // Link: the RGB-D sensor slamm records with (optical axes), fixed to the head. Not the
+  // URDF's head camera: that one looks over the table.
+  std::string rgbd_optical;
 };
 
 struct RobotDescription {

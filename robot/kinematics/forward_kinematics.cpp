@@ -46,6 +46,10 @@ Eigen::Isometry3d head_camera_optical_pose(const HeadModel& head, double pan) {
   return head.origin * joint_motion(JointType::revolute, head.axis, pan) * head.camera_optical;
 }
 
+Eigen::Isometry3d head_rgbd_pose(const HeadModel& head, double pan) {
+  return head.origin * joint_motion(JointType::revolute, head.axis, pan) * head.rgbd_optical;
+}
+
 std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model, const RobotState& state) {
   const RobotDescription& d = model.description();
   std::vector<double> q(d.joints.size(), 0.0);

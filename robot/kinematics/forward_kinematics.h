@@ -31,6 +31,9 @@ inline Eigen::Isometry3d hand_pose(const ArmModel& arm, const JointVector& q) {
 // z forward) that camera-to-world poses use.
 Eigen::Isometry3d head_camera_pose(const HeadModel& head, double pan);
 Eigen::Isometry3d head_camera_optical_pose(const HeadModel& head, double pan);
+// The RGB-D sensor on the head (optical axes), base frame: the camera slamm's images come
+// from - the simulator renders from it, the planner shows grasped objects to it.
+Eigen::Isometry3d head_rgbd_pose(const HeadModel& head, double pan);
 
 // Every joint the robot can move, as the hardware reports it.
 struct RobotState {

@@ -151,8 +151,13 @@ HeadModel RobotModel::build_head() const {
   if (!optical)
     fail("head.camera_optical", "\"" + desc.camera_optical + "\" does not hang below " + jd.child +
                                     " through fixed joints");
+  const auto rgbd = fixed_path(joint_child_[j], *link_index(desc.rgbd_optical));
+  if (!rgbd)
+    fail("head.rgbd_optical", "\"" + desc.rgbd_optical + "\" does not hang below " + jd.child +
+                                  " through fixed joints");
   head.camera = *camera;
   head.camera_optical = *optical;
+  head.rgbd_optical = *rgbd;
   return head;
 }
 

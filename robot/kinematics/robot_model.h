@@ -49,6 +49,7 @@ struct HeadModel {
   JointLimits limits;
   Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();          // head link -> camera
   Eigen::Isometry3d camera_optical = Eigen::Isometry3d::Identity();  // head link -> optical
+  Eigen::Isometry3d rgbd_optical = Eigen::Isometry3d::Identity();    // head link -> RGB-D
 };
 
 class RobotModel {

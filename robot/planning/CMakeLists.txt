@@ -13,6 +13,7 @@ add_library(slamm_planning STATIC
   joint_space_planner.cpp
   manipulation_planner.cpp
   plan.cpp
+  plan_commands.cpp
   plan_timing.cpp
   planning_context.cpp
   planning_scene.cpp
@@ -23,9 +24,10 @@ add_library(slamm_planning STATIC
   time_parameterization.cpp
   view_trajectory.cpp)
 target_include_directories(slamm_planning PUBLIC ${PROJECT_SOURCE_DIR})
-# slamm_sim for the scene types and table geometry only (the planner never touches MuJoCo).
+# slamm_sim for the scene types and table geometry only (the planner never touches MuJoCo);
+# slamm_hardware for the command types a plan becomes (plan_commands).
 target_link_libraries(slamm_planning
-  PUBLIC slamm_robot slamm_sim Eigen3::Eigen
+  PUBLIC slamm_robot slamm_sim slamm_hardware Eigen3::Eigen
   PRIVATE slamm_ompl slamm_warnings)
 # As slamm_robot: Eigen's fixed-size code is ~10x slower at -O0, and collision checks run in
 # the planner's inner loop.

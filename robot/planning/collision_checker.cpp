@@ -20,7 +20,11 @@ double reach_from_origin(const Convex& c) {
 CollisionChecker::CollisionChecker(const RobotCollisionModel& robot, const PlanningScene& scene,
                                    const Obstacle* target, robot::Side arm,
                                    const robot::RobotState& state, StageRules rules)
-    : robot_(robot), arm_(arm), rules_(std::move(rules)) {
+    : robot_(robot), arm_(arm), rules_(std::move(rules)), workspace_(scene.workspace) {
+  if (workspace_.bounded()) {
+    const Eigen::Vector3d in = Eigen::Vector3d::Constant(rules_.workspace_margin);
+    workspace_.box = Eigen::AlignedBox3d(workspace_.box.min() + in, workspace_.box.max() - in);
+  }
   robot::RobotState s = state;
   s.gripper[static_cast<std::size_t>(arm)] = rules_.gripper;
   const auto poses = robot::link_poses(robot.model(), s);
@@ -105,6 +109,15 @@ bool CollisionChecker::scan(const JointVector& q, Contact* first, Contact* worst
   for (const Aabb& b : boxes_) all = merged(all, b);
   const double outer = std::max(rules_.margin, rules_.self_margin);
   bool contact = false;
+  // The workspace first: one point, cheaper than any pair. Not part of a full report (that
+  // measures pairs; workspace_clearance() measures this).
+  if (!worst && workspace_.bounded()) {
+    const double gap = workspace_.clearance(frames.endpoint.translation());
+    if (gap < 0) {
+      if (first) *first = {"endpoint", "workspace", gap};
+      return true;
+    }
+  }
   // One pair: true when the scan may stop (a contact, and no full report asked for). Boxes
   // farther apart than the margin cannot be in contact; a full report measures every pair.
   const auto test = [&](std::size_t i, const Convex& b, const Aabb& bb, double margin,
@@ -159,6 +172,10 @@ Contact CollisionChecker::worst_pair(const JointVector& q) const {
   Contact worst{"", "", std::numeric_limits<double>::infinity()};
   scan(q, nullptr, &worst);
   return worst;
+}
+
+double CollisionChecker::workspace_clearance(const JointVector& q) const {
+  return workspace_.clearance(robot::endpoint_pose(arm_model(), q).translation());
 }
 
 double CollisionChecker::point_travel_bound(const JointVector& a, const JointVector& b) const {

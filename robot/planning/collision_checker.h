@@ -34,6 +34,11 @@ struct StageRules {
   // hand (the fingers and hand are not checked against it).
   std::vector<Convex> carried;
   bool carried_may_touch_table = false;
+  // The endpoint keeps this far inside the faces of the scene's workspace box: the hardware
+  // interface checks the interpolated trajectory, which strays a little from the checked
+  // states. Not from its floor: pokes and grasps skim the table, and the table's own margin
+  // already keeps the fingers (and with them the endpoint) above it.
+  double workspace_margin = 0.01;
   // Motion checks: states no farther apart than this (any point of the arm or carried object,
   // and any joint). With a margin m and a step s every in-between state keeps m - s/2.
   double step_m = 0.01;
@@ -58,13 +63,18 @@ class CollisionChecker {
   const StageRules& rules() const noexcept { return rules_; }
   const robot::ArmModel& arm_model() const;
 
-  // True when the configuration is within limits and every checked pair keeps its margin.
+  // True when the configuration is within limits, the endpoint within the workspace and
+  // every checked pair keeps its margin.
   bool valid(const JointVector& q) const;
   // The first pair found closer than its margin (none: valid); outside the limits reports
-  // the joint.
+  // the joint, outside the workspace the "endpoint" and the "workspace".
   std::optional<Contact> first_contact(const JointVector& q) const;
-  // The smallest gap minus margin over every checked pair (negative: in contact), and the pair.
+  // The smallest gap minus margin over every checked pair (negative: in contact), and the
+  // pair; the workspace is not a pair (see workspace_clearance).
   Contact worst_pair(const JointVector& q) const;
+  // How far the endpoint is inside the workspace (its faces moved in by the margin; negative:
+  // outside). +infinity for a scene without one.
+  double workspace_clearance(const JointVector& q) const;
 
   // An upper bound on how far any point of the moving geometry travels between a and b on
   // the straight joint-space line.
@@ -102,6 +112,7 @@ class CollisionChecker {
   std::vector<Placed> fixed_robot_;
   std::vector<std::vector<int>> fixed_pairs_;   // per fixed robot shape: moving shapes checked
   std::vector<std::array<int, 2>> self_pairs_;  // moving x moving pairs that are checked
+  robot::Workspace workspace_;                  // the scene's, faces moved in by the margin
   JointVector lever_;  // per joint: bound on the distance of any moving point from its axis
   // Scratch for scan(), kept to avoid allocating per check: a checker is used by one thread.
   mutable std::vector<Convex> posed_;

@@ -85,7 +85,7 @@ PlanOutcome ManipulationPlanner::plan(const PlanningScene& scene,
     target.name = request.target.name.empty() ? "target" : request.target.name;
     const Eigen::Isometry3d T_base_camera =
         request.T_world_camera ? T_base_world * *request.T_world_camera
-                               : robot::head_camera_optical_pose(model_.head(), current.head_pan);
+                               : robot::head_rgbd_pose(model_.head(), current.head_pan);
     const double table_z = scene.table.T_base_top.translation().z();
 
     std::vector<robot::Side> arms;
@@ -116,20 +116,31 @@ PlanOutcome ManipulationPlanner::plan(const PlanningScene& scene,
                        T_base_camera,
                        options_.transit_margin,
                        options_.self_margin,
+                       options_.workspace_margin,
                        std::mt19937(options_.seed),
                        tally,
                        timings,
                        budget};
         // A start closer than the margins (e.g. right after a poke) would make every transit
         // fail at its first state: plan from it with what clearance it has.
-        const CollisionChecker strict =
-            ctx.checker(ctx.rules(1e-9, current.gripper[static_cast<std::size_t>(side)]), true);
+        StageRules strict_rules =
+            ctx.rules(1e-9, current.gripper[static_cast<std::size_t>(side)]);
+        strict_rules.workspace_margin = 0;
+        const CollisionChecker strict = ctx.checker(strict_rules, true);
         const Contact worst = strict.worst_pair(ctx.q_current());
         if (worst.distance < 0) {
           ++tally.in_collision;
           tally.last_contact = "start state: " + worst.a + " - " + worst.b;
           continue;
         }
+        // An endpoint outside the workspace cannot start any motion the safety layer passes.
+        const double inside = strict.workspace_clearance(ctx.q_current());
+        if (inside < 0) {
+          ++tally.in_collision;
+          tally.last_contact = "start state: endpoint outside the workspace";
+          continue;
+        }
+        if (inside < ctx.workspace_margin) ctx.workspace_margin = inside / 2;
         if (worst.distance < ctx.transit_margin)
           ctx.transit_margin = std::max(1e-4, worst.distance / 2);
         if (worst.distance < ctx.self_margin) ctx.self_margin = std::max(1e-4, worst.distance / 2);

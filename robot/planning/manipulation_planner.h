@@ -23,6 +23,8 @@ struct PlannerOptions {
   double transit_margin = 0.01;    // free-space motions keep this from the environment (m)
   double contact_margin = 0.004;   // the straight lines near the table and objects (m)
   double self_margin = 0.005;      // between the robot's own links (m)
+  // The endpoint keeps this inside the faces of the scene's workspace box (StageRules).
+  double workspace_margin = 0.01;
   double velocity_scale = 0.5;     // of each joint's velocity limit
   double acceleration_time = 0.5;  // s to reach the (scaled) velocity limit from rest
   double sample_dt = 0.01;         // s between timed waypoints (Baxter's trajectory rate: 100 Hz)
@@ -42,8 +44,8 @@ struct PlannerOptions {
 struct PlanRequest {
   ObjectEstimate target;      // world frame: pose of the box centre, extents, kind if known
   robot::RobotState current;  // both arms, head, grippers
-  // The head camera (optical axes), world frame; default: the model's head camera at
-  // current.head_pan.
+  // The head camera (optical axes), world frame; default: the model's RGB-D sensor
+  // (robot::head_rgbd_pose, what the simulator renders from) at current.head_pan.
   std::optional<Eigen::Isometry3d> T_world_camera;
   bool allow_grasp = true;
   std::optional<robot::Side> arm;  // only this arm (default: the nearer first, then the other)

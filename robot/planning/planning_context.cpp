@@ -46,6 +46,7 @@ StageRules ArmContext::rules(double margin, double gripper) const {
   r.margin = margin;
   r.self_margin = std::min(self_margin, margin);
   r.gripper = gripper;
+  r.workspace_margin = workspace_margin;
   // Checks no coarser than the smaller margin (down to 2 mm): in-between states then keep at
   // least half of it.
   r.step_m = std::clamp(std::min(r.margin, r.self_margin), 0.002, 0.01);

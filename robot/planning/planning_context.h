@@ -30,6 +30,7 @@ struct ArmContext {
   robot::RobotState current;
   Eigen::Isometry3d T_base_camera;
   double transit_margin = 0, self_margin = 0;  // may be below the options' near a tight start
+  double workspace_margin = 0;                  // likewise
   std::mt19937 rng;
   Tally& tally;
   PlanTimings& timings;

@@ -1,5 +1,7 @@
 #include "robot/planning/planning_scene.h"
 
+#include "robot/sim/table_workspace.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -26,6 +28,7 @@ void add_table(PlanningScene& out, const sim::Table& table, const Eigen::Isometr
                  Eigen::Vector3d(2 * kFloorHalfWidth, 2 * kFloorHalfWidth, kFloorThickness))}});
   out.table.T_base_top = T_base_world * table.T_world_table;
   out.table.size = table.size;
+  out.workspace = sim::table_workspace(table, T_base_world.inverse());
 }
 
 }  // namespace

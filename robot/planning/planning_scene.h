@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "robot/kinematics/workspace.h"
 #include "robot/planning/convex.h"
 #include "robot/sim/scene.h"
 
@@ -45,6 +46,10 @@ struct PlanningScene {
   std::vector<Obstacle> obstacles;
   // The objects' footprints for the poke direction: what is near the target on the table.
   std::vector<ObjectEstimate> objects;
+  // Where the end effector may go: the table's workspace, the same one the safety layer of
+  // the hardware interface checks (sim::table_workspace), so that every plan is executable.
+  // Empty box (a scene built by hand): unbounded.
+  robot::Workspace workspace;
 };
 
 // A scene primitive at T_base_shape as a convex (the same solid: capsule caps included).

@@ -62,16 +62,11 @@ Camera parse_camera(const JsonNode& node) {
     c.max_depth = r[1].positive();
     if (c.max_depth <= c.min_depth) r[1].fail("the far limit must exceed the near one");
   }
-  {
-    const JsonObject m(obj.required("mount"), {"position", "look_at"});
-    c.position_in_torso = m.required("position").vec3();
-    const JsonNode look = m.required("look_at");
-    c.look_at_in_torso = look.vec3();
-    const Eigen::Vector3d view = c.look_at_in_torso - c.position_in_torso;
-    // The image's "up" comes from the torso's z axis, undefined when looking along it.
-    if (view.norm() < 1e-6 || view.normalized().cross(Eigen::Vector3d::UnitZ()).norm() < 1e-3) {
-      look.fail("must differ from the position and not lie straight above or below it");
-    }
+  // Where the camera sits is the robot's (its description's head.rgbd_optical): the planner
+  // and the real robot need it without a scene, and two copies disagreed before.
+  if (const auto mount = obj.optional("mount")) {
+    mount->fail("the head camera's mount is the robot description's (head.rgbd_optical in "
+                "assets/robot/baxter.json), not the scene's: remove it");
   }
   c.noise = parse_noise(obj.required("noise"));
   return c;

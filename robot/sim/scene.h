@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "robot/kinematics/robot_model.h"
+
 namespace slamm::sim {
 
 using Pose = Eigen::Isometry3d;
@@ -130,10 +132,8 @@ struct Camera {
   double fps = 20;
   double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels
   double min_depth = 0, max_depth = 0;    // valid range (m); outside it depth reads 0
-  // Mount, calibrated against the robot (paper section II): where the camera is and the point
-  // it looks at, both in Baxter's torso frame; "up" in the image is towards the torso's +z.
-  Eigen::Vector3d position_in_torso = Eigen::Vector3d::Zero();
-  Eigen::Vector3d look_at_in_torso = Eigen::Vector3d::UnitX();
+  // Where it is mounted is the robot's: the description's head.rgbd_optical (see
+  // camera_pose_in_world).
   DepthNoise noise;
 };
 
@@ -156,7 +156,8 @@ struct Scene {
   std::uint64_t seed = 0;  // every random choice of the simulation (camera noise, textures)
 };
 
-// T_world_camera of the head camera (OpenCV axes) from its mount in the torso frame.
-Pose camera_pose_in_world(const Scene& scene);
+// T_world_camera of the head camera (OpenCV axes) at head pan `pan`: the robot's RGB-D sensor
+// (robot::head_rgbd_pose) with the robot placed as the scene places it.
+Pose camera_pose_in_world(const Scene& scene, const robot::HeadModel& head, double pan = 0);
 
 }  // namespace slamm::sim

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "engine/context.h"
 #include "host/pipeline/sim_bench.h"
@@ -86,7 +88,17 @@ TEST(SimCli, ShortExploreWritesTheDataSetAndFuseReadsIt) {
   const auto f = run_slamm("fuse --dataset '" + out.path().string() + "' --out '" + fused.path().string() +
                            "' --max-frames 4 --resolution 64");
   ASSERT_EQ(f.status, 0) << f.out << f.err;
-  EXPECT_TRUE(std::filesystem::exists(fused.path() / "trajectory.txt"));
+  // The frames are 1/20 s apart (the scene camera's 20 FPS), not the 1/30 s of a frame folder
+  // that does not say its rate: fuse's trajectory (TUM lines: time first) steps by 0.05 s.
+  std::ifstream trajectory(fused.path() / "trajectory.txt");
+  ASSERT_TRUE(trajectory) << "fuse wrote no trajectory.txt";
+  std::vector<double> times;
+  for (std::string line; std::getline(trajectory, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    times.push_back(std::stod(line));
+  }
+  ASSERT_EQ(times.size(), 4u);
+  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 0.05 * static_cast<double>(i), 1e-6) << i;
 }
 
 TEST(SimCli, PokeMovesTheObject) {

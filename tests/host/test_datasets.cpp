@@ -13,6 +13,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/core/input_error.h"
@@ -118,6 +119,35 @@ TEST(FrameFolderPoses, AFolderWithoutPosesHasNoGroundTruth) {
   EXPECT_FALSE(frame.ground_truth.has_value());
   EXPECT_DOUBLE_EQ(frame.timestamp, 1 / 30.0);
   EXPECT_EQ(frame.depth.at(0, 0), 1001);
+}
+
+// `slamm sim` records at its camera's rate (20 Hz) and says so in frame-rate.txt; without
+// it a folder is 7-Scenes' 30 Hz (the previous test).
+TEST(FrameFolderRate, TimestampsFollowFrameRateTxt) {
+  TempDir dir;
+  write_frame_folder(dir, {0, 1, 7});
+  dir.write("frame-rate.txt", "20\n");
+  const io::FrameFolder folder(dir.path());
+  EXPECT_DOUBLE_EQ(folder.rate(), 20.0);
+  EXPECT_DOUBLE_EQ(folder.load(1).timestamp, 0.05);
+  EXPECT_DOUBLE_EQ(folder.load(2).timestamp, 7 / 20.0);
+}
+
+TEST(FrameFolderRate, RejectsAMalformedFrameRateTxt) {
+  TempDir dir;
+  write_frame_folder(dir, {0, 1});
+  const auto bad = dir.path() / "frame-rate.txt";
+  for (const auto& [text, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"", "found 0"},
+           {"20 30\n", "found 2"},
+           {"fast\n", "'fast' is not a number"},
+           {"0\n", "must be positive"},
+           {"-20\n", "must be positive"},
+           {"inf\n", "must be positive and finite"}}) {
+    SCOPED_TRACE(text);
+    dir.write("frame-rate.txt", text);
+    expect_input_error([&] { io::FrameFolder f(dir.path()); }, bad, problem);
+  }
 }
 
 TEST(FrameFolderPoses, SomePosesMissingNamesTheFirstMissingFile) {

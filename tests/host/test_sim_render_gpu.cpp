@@ -535,7 +535,10 @@ TEST_F(SimRenderGpu, NoiseIsAFunctionOfSeedAndFrameIndex) {
 TEST_F(SimRenderGpu, HeadPanTurnsTheCameraAboutThePanAxis) {
   const sim::Scene scene = sim::default_scene();
   const Pose zero = head_camera_pose(scene, baxter.head(), 0.0);
-  EXPECT_LT((zero.matrix() - sim::camera_pose_in_world(scene).matrix()).norm(), 1e-12);
+  // The renderer's camera is the robot description's RGB-D sensor (one source of truth, that
+  // the planner uses too), not a pose of the scene's.
+  EXPECT_LT((zero.matrix() - (scene.T_world_torso * robot::head_rgbd_pose(baxter.head(), 0.0)).matrix()).norm(),
+            1e-12);
   const double pan = 0.35;
   const Pose turned = head_camera_pose(scene, baxter.head(), pan);
   // The pan axis is vertical through the head joint: height kept, heading turned by `pan`.

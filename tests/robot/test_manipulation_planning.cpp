@@ -73,7 +73,7 @@ class DefaultScene : public ::testing::Test {
       PlanRequest r;
       r.target = p.estimate;
       r.current = neutral_state();
-      r.T_world_camera = sim::camera_pose_in_world(*scene_);
+      r.T_world_camera = sim::camera_pose_in_world(*scene_, model_->head());
       p.outcome = planner_->plan(p.scene, r);
       if (p.outcome->ok()) p.ms = p.outcome->plan().timings.total_ms;
       plans_->push_back(std::move(p));
@@ -259,7 +259,7 @@ TEST_F(DefaultScene, GraspedObjectIsShownToTheCameraFromAllSides) {
     const Eigen::Isometry3d T_endpoint_object =
         robot::endpoint_pose(arm, approach->path.back()).inverse() * T_base_box;
     const Eigen::Isometry3d T_camera_base =
-        (T_base_world * sim::camera_pose_in_world(*scene_)).inverse();
+        (T_base_world * sim::camera_pose_in_world(*scene_, model_->head())).inverse();
     const double duration = view->samples.back().t - view->samples.front().t;
     double yaw_lo = 0, yaw_hi = 0, tilt_hi = 0;
     int outside = 0;

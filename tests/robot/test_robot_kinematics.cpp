@@ -169,5 +169,23 @@ TEST(RobotKinematics, HeadCameraLooksForwardAndDownAndPans) {
   EXPECT_TRUE(cp.linear().isApprox(turn * c0.linear(), 1e-12));
 }
 
+// The RGB-D sensor slamm records with (head.rgbd_optical: what the simulator renders from and
+// the planner shows objects to) sits where the URDF's head camera is, but looks 58.55 deg down
+// at the table - at (0.72, 0, -0.12) in the torso frame - and turns with the head.
+TEST(RobotKinematics, RgbdCameraLooksDownAtTheTableAndPansWithTheHead) {
+  const RobotModel m = baxter_model();
+  const HeadModel& head = m.head();
+  const Eigen::Isometry3d r0 = head_rgbd_pose(head, 0.0);
+  EXPECT_LT((r0.translation() - head_camera_optical_pose(head, 0.0).translation()).norm(), 1e-3);
+  const Eigen::Vector3d view = (Eigen::Vector3d(0.72, 0, -0.12) - r0.translation()).normalized();
+  EXPECT_TRUE(r0.linear().col(2).isApprox(view, 1e-6)) << r0.linear().col(2).transpose();
+  EXPECT_NEAR(std::asin(-r0.linear()(2, 2)) * 180 / std::numbers::pi, 58.55, 0.01);
+  EXPECT_TRUE(r0.linear().col(0).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));  // x: right
+  EXPECT_LT(r0.linear().col(1).z(), -0.5);                                     // y: down
+  const double pan = -0.4;
+  const Eigen::AngleAxisd turn(pan, Eigen::Vector3d::UnitZ());
+  EXPECT_TRUE(head_rgbd_pose(head, pan).linear().isApprox(turn * r0.linear(), 1e-12));
+}
+
 }  // namespace
 }  // namespace slamm::robot

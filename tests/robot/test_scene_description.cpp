@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "robot/kinematics/robot_model.h"
 #include "robot/sim/scene_error.h"
 #include "robot/sim/scene_parser.h"
 #include "robot/sim/shape_geometry.h"
@@ -101,9 +102,13 @@ TEST(SceneDescription, EveryObjectIsWithinAnArmsReachAndInFront) {
   }
 }
 
+// The camera is the robot's RGB-D sensor (its description's head.rgbd_optical), placed as the
+// scene places the robot; the URDF's own head camera, 10 deg below the horizon, would see
+// none of the table.
 TEST(SceneDescription, TheHeadCameraSeesEveryObjectAndDecal) {
   const Scene s = default_scene();
-  const Pose T_camera_world = camera_pose_in_world(s).inverse();
+  const robot::RobotModel baxter = robot::baxter_model();
+  const Pose T_camera_world = camera_pose_in_world(s, baxter.head()).inverse();
   const Camera& c = s.camera;
   auto expect_in_view = [&](const Eigen::Vector3d& p_world, const std::string& what) {
     const Eigen::Vector3d p = T_camera_world * p_world;
@@ -116,7 +121,7 @@ TEST(SceneDescription, TheHeadCameraSeesEveryObjectAndDecal) {
   for (const SceneObject& o : s.objects) expect_in_view(o.T_world_object.translation(), o.name);
   for (const Decal& d : s.decals) expect_in_view(d.T_world_decal.translation(), d.name);
   // Image "up" (-y) points up in the world.
-  EXPECT_LT(camera_pose_in_world(s).linear().col(1).z(), 0);
+  EXPECT_LT(camera_pose_in_world(s, baxter.head()).linear().col(1).z(), 0);
 }
 
 TEST(SceneDescription, TheEmbeddedSceneIsTheAssetFile) {
@@ -244,8 +249,10 @@ TEST(SceneDescription, OtherMistakesAreNamed) {
   doc["robot"]["torso_pose"]["position"] = {0.9, 0.0, 0.93};
   expect_error(doc, "robot.torso_pose.position", "stand in the table");
   doc = default_json();
-  doc["camera"]["mount"]["look_at"] = {0.188, 0.0, -1.0};
-  expect_error(doc, "camera.mount.look_at", "straight above or below");
+  // One source for where the camera is: the robot description. A scene saying otherwise is
+  // told so, not silently ignored (it used to hold a mount that the robot model contradicted).
+  doc["camera"]["mount"] = {{"position", {0.188, 0.0, 0.75}}, {"look_at", {0.72, 0.0, -0.12}}};
+  expect_error(doc, "camera.mount", "head.rgbd_optical");
   doc = default_json();
   doc["lights"][1]["position"] = {0, 0, 1};
   expect_error(doc, "lights[1].position", "directional light has no position");
