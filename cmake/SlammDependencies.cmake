@@ -2,11 +2,16 @@
 # (see cmake/setup-debian.sh for the package names).
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_program(SLAMM_SPIRV_VAL spirv-val REQUIRED)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+# ximgproc (libopencv-contrib-dev): Felzenszwalb-Huttenlocher graph segmentation, a baseline of
+# appearance discovery; video: optical flow for its temporal edges (host/discovery).
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc video)
 # libpng directly for reading data sets: its simplified API reports errors as text instead of
 # printing them to stderr (as OpenCV's decoder lets it), so a corrupt PNG is one clean error.
 find_package(PNG 1.6 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Spectra (header-only Lanczos/Arnoldi on Eigen matrices) solves the sampled sparse block of D's
+# Nystrom eigen-decomposition (host/discovery). Debian installs its config under share/spectra.
+find_package(Spectra 1.0 REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)

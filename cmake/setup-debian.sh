@@ -24,6 +24,8 @@ libs=(libopencv-dev libopencv-contrib-dev libpng-dev libeigen3-dev libglm-dev li
 libs+=(libmujoco-dev libqhull-dev libgl-dev)
 # OMPL for the arm's joint-space motion planning (robot/planning).
 libs+=(libompl-dev)
+# Spectra (header-only sparse eigen-solvers) for D's Nystrom eigenvectors (host/discovery).
+libs+=(libspectra-dev)
 # Node.js for the Khronos glTF validator (npm package gltf-validator).
 node=()
 command -v node >/dev/null 2>&1 || node+=(nodejs)

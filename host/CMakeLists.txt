@@ -15,6 +15,9 @@ add_library(slamm_host STATIC
   io/tum_dataset.cpp
   mesh/marching_cubes.cpp
   mesh/marching_cubes_tables.cpp
+  pipeline/discover_job.cpp
+  pipeline/discovery_input.cpp
+  pipeline/discovery_report.cpp
   pipeline/fuse_job.cpp
   pipeline/sim_bench.cpp
   pipeline/sim_job.cpp
@@ -52,6 +55,8 @@ target_link_libraries(slamm_host
 target_link_libraries(slamm_host PUBLIC slamm_sim slamm_robot)
 # `slamm sim` (pipeline/sim_job) drives the simulated Baxter and plans its pokes and grasps.
 target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
+# `slamm discover` (pipeline/discover_job) runs appearance discovery, which needs no engine.
+target_link_libraries(slamm_host PUBLIC slamm_discovery)
 
 add_subdirectory(discovery)
 add_subdirectory(app)

@@ -1,1 +1,13 @@
-# tests of candidates, evaluation, FH and slamm discover
+# Tests of candidates, evaluation, FH and slamm discover.
+add_library(slamm_discovery_test_scene STATIC synthetic_table.cpp)
+target_include_directories(slamm_discovery_test_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slamm_discovery_test_scene PUBLIC slamm_discovery PRIVATE slamm_warnings)
+slamm_test(test_discovery_candidates "unit" test_discovery_candidates.cpp)
+target_link_libraries(test_discovery_candidates PRIVATE slamm_discovery_test_scene)
+slamm_test(test_discovery_metrics "unit" test_discovery_metrics.cpp)
+slamm_test(test_fh_segmentation "unit" test_fh_segmentation.cpp)
+slamm_test(test_discovery_input "unit" test_discovery_input.cpp)
+slamm_test(test_discover_cli "e2e" test_discover_cli.cpp)
+foreach(t test_discovery_candidates test_discovery_metrics test_fh_segmentation test_discovery_input test_discover_cli)
+  target_link_libraries(${t} PRIVATE slamm_discovery)
+endforeach()

@@ -1,0 +1,26 @@
+// The JSON of `slamm discover`'s outputs: candidates (what the robot reads) and metrics.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "host/discovery/candidates.h"
+#include "host/discovery/pixel_pr.h"
+#include "host/discovery/support_plane.h"
+
+namespace slamm {
+
+// {id, label, frames: {"<frame id>": [contour: [[x, y], ...], ...]}, centroid_world [x, y, z],
+//  extents_m [major, minor, height], axes_world [[major], [minor], [normal]], height_m, pixel_count}
+nlohmann::json candidate_json(const discovery::Candidate& c, const std::vector<std::string>& frame_ids);
+
+// {normal, offset_m, inlier_fraction}
+nlohmann::json plane_json(const discovery::SupportPlane& plane);
+
+// {precision: [per frame], recall, f1, called_px, matched_px, truth_px, precision_mean,
+//  recall_mean, f1_mean}
+nlohmann::json pr_json(const discovery::VideoPr& pr);
+
+}  // namespace slamm
