@@ -36,7 +36,14 @@ Eigen::MatrixXf kmeans_pp_seeds(const RowMatrix& x, int k, std::mt19937& rng) {
   Eigen::MatrixXf centres(k, x.cols());
   std::uniform_int_distribution<Eigen::Index> first(0, n - 1);
   centres.row(0) = x.row(first(rng));
-  Eigen::VectorXf d2 = (x.rowwise() - centres.row(0)).rowwise().squaredNorm();
+  // Distances by an explicit loop: GCC 12 at -O2 reports a false -Wuse-after-free inside Eigen
+  // for the equivalent (x.rowwise() - c).rowwise().squaredNorm() expression (CI builds -Werror).
+  const auto squared_distances = [&x](const Eigen::RowVectorXf& c) {
+    Eigen::VectorXf d(x.rows());
+    for (Eigen::Index i = 0; i < x.rows(); ++i) d(i) = (x.row(i) - c).squaredNorm();
+    return d;
+  };
+  Eigen::VectorXf d2 = squared_distances(centres.row(0));
   for (int c = 1; c < k; ++c) {
     // Sampling proportional to the squared distance to the nearest chosen centre.
     const double total = static_cast<double>(d2.cast<double>().sum());
@@ -51,7 +58,7 @@ Eigen::MatrixXf kmeans_pp_seeds(const RowMatrix& x, int k, std::mt19937& rng) {
       pick = first(rng);
     }
     centres.row(c) = x.row(pick);
-    d2 = d2.cwiseMin((x.rowwise() - centres.row(c)).rowwise().squaredNorm());
+    d2 = d2.cwiseMin(squared_distances(centres.row(c)));
   }
   return centres;
 }
