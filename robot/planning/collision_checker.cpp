@@ -109,15 +109,17 @@ bool CollisionChecker::scan(const JointVector& q, Contact* first, Contact* worst
   for (const Aabb& b : boxes_) all = merged(all, b);
   const double outer = std::max(rules_.margin, rules_.self_margin);
   bool contact = false;
-  // The workspace first: one point, cheaper than any pair. Not part of a full report (that
-  // measures pairs; workspace_clearance() measures this).
-  if (!worst && workspace_.bounded()) {
+  // The workspace: one point, cheaper than any pair, so a plain validity check tests it first.
+  // A first-contact report tests it last, so that an arm in the table is reported as touching
+  // the table (the workspace floor is the table top) rather than as leaving the workspace. Not
+  // part of a full report (that measures pairs; workspace_clearance() measures this).
+  const auto outside_workspace = [&] {
+    if (worst || !workspace_.bounded()) return false;
     const double gap = workspace_.clearance(frames.endpoint.translation());
-    if (gap < 0) {
-      if (first) *first = {"endpoint", "workspace", gap};
-      return true;
-    }
-  }
+    if (gap < 0 && first) *first = {"endpoint", "workspace", gap};
+    return gap < 0;
+  };
+  if (!first && outside_workspace()) return true;
   // One pair: true when the scan may stop (a contact, and no full report asked for). Boxes
   // farther apart than the margin cannot be in contact; a full report measures every pair.
   const auto test = [&](std::size_t i, const Convex& b, const Aabb& bb, double margin,
@@ -149,6 +151,7 @@ bool CollisionChecker::scan(const JointVector& q, Contact* first, Contact* worst
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
     if (test(a, posed_[b], boxes_[b], rules_.self_margin, moving_[b].name)) return true;
   }
+  if (!contact && first && outside_workspace()) return true;
   return contact;
 }
 

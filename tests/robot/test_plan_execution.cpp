@@ -87,6 +87,11 @@ void plan_and_execute(const std::string& object) {
                 i + 1 < after.size() ? "," : "\n");
     if (i == index) {
       EXPECT_GE(moved, kTargetMoves) << object << " is the target and barely moved";
+      // A grasp plan ends with the object turning in front of the camera (its view segment):
+      // still in the gripper, so well above where it stood. A dropped object lies on the table.
+      if (plan.kind == PlanKind::grasp) {
+        EXPECT_GT(after[i].z() - before[i].z(), 0.05) << object << " was dropped during the carry or the views";
+      }
     } else {
       EXPECT_LT(moved, kOthersStay) << robot.world().object_name(i) << " moved when " << object
                                     << " was manipulated";
