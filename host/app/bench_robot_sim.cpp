@@ -2,7 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
+#include "host/discovery/fh_segmentation.h"
+#include "host/discovery/spectral_superpixels.h"
 #include "host/pipeline/sim_bench.h"
+#include "host/sim/render_world.h"
+#include "host/sim/scene_renderer.h"
 #include "host/sim/render_bench.h"
 #include "robot/kinematics/ik_bench.h"
 #include "robot/kinematics/robot_model.h"
@@ -31,6 +37,61 @@ void bench_robot_and_sim(engine::Context& context, int render_frames, nlohmann::
              "sim_explore", e.fps, e.render_ms, e.physics_ms, e.frames);
   report["sim_explore"] = {{"fps", e.fps}, {"render_ms", e.render_ms}, {"physics_ms", e.physics_ms},
                            {"frames", e.frames}};
+}
+
+void bench_discovery(engine::Context& context, int frames, nlohmann::json& report) {
+  const robot::RobotModel baxter = robot::baxter_model();
+  const sim::Scene scene = sim::default_scene();
+  SceneRenderer renderer(context, scene, baxter, {.draw_robot = false});
+  discovery::DiscoveryVideo video;
+  SimState state = initial_sim_state(scene);
+  for (int t = 0; t < frames; ++t) {
+    state.robot.head_pan = -0.3 + 0.6 * t / std::max(1, frames - 1);  // a pan over the table
+    state.frame_index = static_cast<std::uint32_t>(t);
+    const SimFrame f = renderer.render(state);
+    video.K = f.intrinsics;
+    discovery::DiscoveryFrame d;
+    d.bgr.create(f.rgba.height, f.rgba.width);
+    d.depth.create(f.depth.height, f.depth.width);
+    for (int y = 0; y < f.rgba.height; ++y)
+      for (int x = 0; x < f.rgba.width; ++x) {
+        const std::uint32_t c = f.rgba.at(x, y);
+        d.bgr(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
+                                static_cast<std::uint8_t>(c));
+        d.depth(y, x) = f.depth.at(x, y);
+      }
+    d.T_wc = f.T_world_camera;
+    video.frames.push_back(std::move(d));
+  }
+  using Clock = std::chrono::steady_clock;
+  discovery::SpectralTimings st;
+  auto start = Clock::now();
+  (void)discovery::spectral_segments(video, {}, {}, &st);
+  const double spectral_s = std::chrono::duration<double>(Clock::now() - start).count();
+  start = Clock::now();
+  for (const auto& f : video.frames) {
+    discovery::DiscoveryVideo one{video.K, {f}};
+    (void)discovery::segment_fh(one);
+  }
+  const double fh_frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count() / frames;
+  fmt::print("{:<20} {:>10.2f} s for {} frames {}x{} (flow {:.2f}, affinities {:.2f}, eigen {:.2f}, k-means {:.2f}, "
+             "labelling {:.2f}, merge {:.2f}); fh {:.1f} ms per frame; spectral per frame / fh {:.1f}\n",
+             "discovery", spectral_s, frames, video.K.width, video.K.height, st.flow, st.affinities, st.eigen,
+             st.kmeans, st.labelling, st.merge, fh_frame_ms, spectral_s * 1000 / frames / fh_frame_ms);
+  report["discovery"] = {{"frames", frames},
+                         {"width", video.K.width},
+                         {"height", video.K.height},
+                         {"spectral_s", spectral_s},
+                         {"spectral_stages_s",
+                          {{"flow", st.flow},
+                           {"affinities", st.affinities},
+                           {"eigen", st.eigen},
+                           {"kmeans", st.kmeans},
+                           {"labelling", st.labelling},
+                           {"merge", st.merge}}},
+                         {"fh_ms_per_frame", fh_frame_ms},
+                         {"spectral_over_fh_video", spectral_s * 1000 / (fh_frame_ms * frames)},
+                         };
 }
 
 }  // namespace slamm::app

@@ -35,6 +35,7 @@ struct Options {
   std::optional<std::filesystem::path> json;
   std::vector<int> resolutions{256, 512};
   bool skip_robot = false;
+  bool skip_discovery = false;
 };
 
 // Per operator, the GPU ms of each measured run; scopes of one name within a run (one per
@@ -148,6 +149,7 @@ void run(const Options& o) {
                                  {"mean_ms", s.mean}, {"count", s.count}};
   }
   if (!o.skip_robot) bench_robot_and_sim(context, 5, report);
+  if (!o.skip_discovery) bench_discovery(context, 10, report);
   if (o.json) {
     io::write_text_atomic(*o.json, report.dump(2) + "\n");
     fmt::print("wrote {}\n", o.json->string());
@@ -167,6 +169,8 @@ void add_bench_command(CLI::App& app) {
       ->capture_default_str()
       ->delimiter(',');
   cmd->add_flag("--skip-robot", o->skip_robot, "Leave out IK and the simulated camera");
+  cmd->add_flag("--skip-discovery", o->skip_discovery,
+                "Leave out appearance discovery (spectral on 10 frames, Felzenszwalb per frame)");
   cmd->callback([o] { run(*o); });
 }
 

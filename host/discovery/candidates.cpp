@@ -126,10 +126,18 @@ Shape shape_of(const std::vector<Eigen::Vector3d>& points, const SupportPlane& p
   return s;
 }
 
-bool object_sized(const Shape& s, const CandidateParams& p) {
+// border_share: the fraction of the segment's frames in which it touches the image border.
+bool object_sized(const Shape& s, double border_share, const CandidateParams& p) {
   const double horizontal = std::max(s.extents.x(), s.extents.y());
-  return horizontal >= p.min_extent_m && horizontal <= p.max_extent_m && s.extents.z() <= p.max_extent_m &&
-         s.base >= -p.max_sink_m && s.base <= p.max_base_m && s.top >= p.min_rise_m;
+  if (!(horizontal >= p.min_extent_m && horizontal <= p.max_extent_m && s.extents.z() <= p.max_extent_m &&
+        s.base >= -p.max_sink_m && s.base <= p.max_base_m))
+    return false;
+  if (s.top >= p.flat_rise_m) return true;
+  return p.admit_flat && border_share <= p.max_flat_border_share;
+}
+
+bool touches_border(const cv::Rect& box, int width, int height, int margin) {
+  return box.x <= margin || box.y <= margin || box.br().x >= width - margin || box.br().y >= height - margin;
 }
 
 std::vector<std::vector<cv::Point>> outer_contours(const cv::Mat1i& labels, int label, const cv::Rect& box) {
@@ -155,13 +163,16 @@ std::vector<Candidate> extract_candidates(const DiscoveryVideo& video, const Lab
   // Pixel counts first (cheap), 3D points only for the segments that pass them.
   std::unordered_map<int, std::size_t> wanted;  // label -> pixels with depth
   std::unordered_map<int, std::size_t> pixel_count;
+  std::unordered_map<int, double> border_share;
   for (const int label : order) {
     const auto& frames = extents.at(label);
-    std::size_t pixels = 0, depth_pixels = 0;
+    std::size_t pixels = 0, depth_pixels = 0, on_border = 0;
     for (const auto& [t, e] : frames) {
       pixels += e.pixels;
       depth_pixels += e.depth_pixels;
+      if (touches_border(e.box, video.K.width, video.K.height, params.border_px)) ++on_border;
     }
+    border_share[label] = static_cast<double>(on_border) / static_cast<double>(frames.size());
     const double per_frame = static_cast<double>(pixels) / static_cast<double>(frames.size());
     if (per_frame < params.min_pixel_fraction * area || per_frame > params.max_pixel_fraction * area) continue;
     if (static_cast<double>(depth_pixels) < params.min_depth_fraction * static_cast<double>(pixels)) continue;
@@ -175,7 +186,7 @@ std::vector<Candidate> extract_candidates(const DiscoveryVideo& video, const Lab
     const auto it = points.find(label);
     if (it == points.end() || it->second.size() < 3) continue;
     const Shape s = shape_of(it->second, plane);
-    if (!object_sized(s, params)) continue;
+    if (!object_sized(s, border_share.at(label), params)) continue;
     Candidate c;
     c.id = static_cast<int>(candidates.size());
     c.label = label;

@@ -35,13 +35,20 @@ struct CandidateParams {
   // method cut off from the rest: a box's top face alone starts at the box's height.
   double max_sink_m = 0.02;
   double max_base_m = 0.25;
-  // Its top (95th percentile height) rises at least this much above the plane: 1 cm is well
-  // above the depth noise of a flat patch at 1 m (a few mm) and below every object's height.
-  // 0 admits flat things lying on the table too - the paper's white sheet, which appearance
-  // alone cannot tell from an object, but also every table patch of object size a method cuts
-  // out; in the simulator's scene the sheet alone (GT background) covers about as many pixels
-  // as all six objects together, so it halves every method's precision.
-  double min_rise_m = 0.01;
+  // Flat items: a segment whose top (95th percentile height) rises less than flat_rise_m above
+  // the plane lies flat on it - the paper's white sheet, which appearance alone cannot tell from
+  // an object (issue 5: it must be among the candidates; the robot's poke rejects it later). 1 cm
+  // is well above the depth noise of a flat patch at 1 m (a few mm) and below every object's
+  // height. A flat segment is admitted only when it lies inside the view: its bounding box
+  // touches the image border (within border_px) in at most max_flat_border_share of the frames
+  // it appears in. A piece of the table top that a method cut off is, in practice, the table
+  // cut by the edge of the view (the whole table is far larger than max_extent_m and
+  // max_pixel_fraction anyway); the floor lies below the plane (max_sink_m). admit_flat = false
+  // keeps flat segments out altogether (then only things that rise flat_rise_m count).
+  double flat_rise_m = 0.01;
+  bool admit_flat = true;
+  double max_flat_border_share = 0.5;
+  int border_px = 2;
   // 3D statistics use at most this many points per segment, spread evenly over its pixels:
   // the percentiles above need no more, and a per-frame method has thousands of segments.
   std::size_t max_points = 2000;

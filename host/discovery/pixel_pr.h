@@ -3,6 +3,8 @@
 // object it overlaps most; its pixels on that object are its true positives.
 //   precision = matched object pixels / pixels the method calls object (candidates' pixels)
 //   recall    = matched object pixels / ground-truth object pixels
+// Decals (the paper sheet, kDecalMaskBase + d) are scene items like objects: appearance alone
+// cannot tell the sheet is not an object, so finding it is right and missing it lowers recall.
 // Robot pixels (ids >= kRobotMaskBase) count for neither: the pipeline masks the robot out by
 // its joint state before discovery (DESIGN.md section 5, Robot).
 // Empty cases, as scikit-learn's zero_division=1: a frame where the method calls nothing has

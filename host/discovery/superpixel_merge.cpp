@@ -1,6 +1,8 @@
 #include "host/discovery/superpixel_merge.h"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -10,8 +12,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "host/discovery/histogram_distance.h"
-#include "host/discovery/region_histograms.h"
 #include "host/discovery/union_find.h"
 
 namespace slamm::discovery {
@@ -69,35 +69,82 @@ bool depth_continuous(const Boundary& b, const MergeParams& p) {
   return static_cast<double>(b.continuous) >= p.min_continuous_fraction * static_cast<double>(b.depth_pairs);
 }
 
+// One surface in depth: a long boundary, continuous over nearly all of it.
+bool one_surface(const Boundary& b, const MergeParams& p) {
+  return b.depth_pairs >= p.min_depth_pairs &&
+         static_cast<double>(b.continuous) >= p.min_surface_fraction * static_cast<double>(b.depth_pairs);
+}
+
+enum Class : int { kAbove = 0, kOnPlane = 1, kBelow = 2, kNoDepth = 3 };
+
+struct Region {
+  double size = 0;
+  cv::Vec3d lab_sum = {0, 0, 0};
+  std::array<double, 3> heights = {0, 0, 0};  // depth points above, on, below the plane
+  void add(const Region& o) {
+    size += o.size;
+    lab_sum += o.lab_sum;
+    for (int c = 0; c < 3; ++c) heights[static_cast<std::size_t>(c)] += o.heights[static_cast<std::size_t>(c)];
+  }
+  Class cls() const {
+    const double total = heights[0] + heights[1] + heights[2];
+    if (total <= 0) return kNoDepth;
+    return static_cast<Class>(std::max_element(heights.begin(), heights.end()) - heights.begin());
+  }
+  cv::Vec3d mean() const { return size > 0 ? lab_sum / size : cv::Vec3d(0, 0, 0); }
+};
+
 }  // namespace
 
-LabelVideo merge_superpixels(const DiscoveryVideo& video, const LabelVideo& superpixels, const MergeParams& params) {
+LabelVideo merge_superpixels(const DiscoveryVideo& video, const LabelVideo& superpixels, const MergeParams& params,
+                             const SupportPlane* plane) {
   check_video(video);
   check_labels(video, superpixels);
+  std::optional<SupportPlane> fitted;
+  if (params.use_support_plane && plane == nullptr) {
+    fitted = fit_support_plane(video);
+    if (fitted) plane = &*fitted;
+  }
+  if (!params.use_support_plane) plane = nullptr;
   int regions = 0;
   for (const cv::Mat1i& l : superpixels) {
     double mx = 0;
     cv::minMaxLoc(l, nullptr, &mx);
     regions = std::max(regions, static_cast<int>(mx) + 1);
   }
-  std::vector<cv::Mat3f> lab;
-  std::vector<double> size(static_cast<std::size_t>(regions), 0);
+  auto at = [](int i) { return static_cast<std::size_t>(i); };
+  std::vector<Region> region(at(regions));
   for (std::size_t t = 0; t < superpixels.size(); ++t) {
-    cv::Mat3f f;
-    video.frames[t].bgr.convertTo(f, CV_32FC3, 1.0 / 255.0);
-    cv::cvtColor(f, f, cv::COLOR_BGR2Lab);
-    lab.push_back(f);
-    for (int y = 0; y < superpixels[t].rows; ++y)
-      for (int x = 0; x < superpixels[t].cols; ++x)
-        if (superpixels[t](y, x) >= 0) size[static_cast<std::size_t>(superpixels[t](y, x))] += 1;
+    cv::Mat3f lab;
+    video.frames[t].bgr.convertTo(lab, CV_32FC3, 1.0 / 255.0);
+    cv::cvtColor(lab, lab, cv::COLOR_BGR2Lab);
+    const DiscoveryFrame& f = video.frames[t];
+    const Eigen::Matrix3d R = f.T_wc.linear();
+    const Eigen::Vector3d o = f.T_wc.translation();
+    const double fx = video.K.fx, fy = video.K.fy, cx = video.K.cx, cy = video.K.cy;
+    for (int y = 0; y < superpixels[t].rows; ++y) {
+      const int* l = superpixels[t][y];
+      const float* z = f.depth[y];
+      const cv::Vec3f* c = lab[y];
+      for (int x = 0; x < superpixels[t].cols; ++x) {
+        if (l[x] < 0) continue;
+        Region& r = region[at(l[x])];
+        r.size += 1;
+        r.lab_sum += cv::Vec3d(c[x][0], c[x][1], c[x][2]);
+        if (plane && z[x] > 0) {
+          const double d = z[x];
+          const Eigen::Vector3d p = R * Eigen::Vector3d((x - cx) / fx * d, (y - cy) / fy * d, d) + o;
+          const double h = plane->height(p);
+          r.heights[h > params.plane_band_m ? 0 : (h < -params.plane_band_m ? 2 : 1)] += 1;
+        }
+      }
+    }
   }
-  RegionHistograms hist = lab_histograms(lab, superpixels, regions, params.bins_per_channel);
   std::vector<std::map<int, Boundary>> nb = boundaries(video, superpixels, regions, params);
 
-  auto at = [](int i) { return static_cast<std::size_t>(i); };
   auto distance = [&](int a, int b) {
-    return chi_squared_distance(std::span<const float>(hist.of(a), at(hist.bins)),
-                                std::span<const float>(hist.of(b), at(hist.bins)));
+    const cv::Vec3d d = region[at(a)].mean() - region[at(b)].mean();
+    return std::sqrt(params.lightness_weight * params.lightness_weight * d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   };
   // Min-queue of candidate merges, invalidated lazily by per-segment versions.
   using Candidate = std::tuple<double, int, int, int, int>;  // distance, a, b, version a, version b
@@ -105,9 +152,13 @@ LabelVideo merge_superpixels(const DiscoveryVideo& video, const LabelVideo& supe
   std::vector<int> version(at(regions), 0);
   std::vector<char> alive(at(regions), 1);
   auto push = [&](int a, int b, const Boundary& s) {
-    if (!depth_continuous(s, params)) return;
+    const Class ca = region[at(a)].cls(), cb = region[at(b)].cls();
+    if (ca != cb && ca != kNoDepth && cb != kNoDepth) return;
     const double d = distance(a, b);
-    if (d <= params.max_colour_distance) queue.emplace(d, std::min(a, b), std::max(a, b), version[at(std::min(a, b))], version[at(std::max(a, b))]);
+    const bool by_colour = d <= params.max_colour_distance && depth_continuous(s, params);
+    const bool by_surface = plane && ca == kAbove && cb == kAbove && one_surface(s, params);
+    if (by_colour || by_surface)
+      queue.emplace(d, std::min(a, b), std::max(a, b), version[at(std::min(a, b))], version[at(std::max(a, b))]);
   };
   for (int a = 0; a < regions; ++a)
     for (const auto& [b, s] : nb[at(a)])
@@ -117,9 +168,8 @@ LabelVideo merge_superpixels(const DiscoveryVideo& video, const LabelVideo& supe
     const auto [d, a, b, va, vb] = queue.top();
     queue.pop();
     if (!alive[at(a)] || !alive[at(b)] || version[at(a)] != va || version[at(b)] != vb) continue;
-    // Merge b into a: histogram, size, boundaries.
-    merge_histograms(hist, a, b, size[at(a)], size[at(b)]);
-    size[at(a)] += size[at(b)];
+    // Merge b into a: colour, classes, boundaries.
+    region[at(a)].add(region[at(b)]);
     alive[at(b)] = 0;
     sets.unite(a, b);
     nb[at(a)].erase(b);

@@ -12,6 +12,7 @@
 #include "host/discovery/overlay.h"
 #include "host/discovery/pixel_pr.h"
 #include "host/discovery/segment_video.h"
+#include "host/discovery/spectral_superpixels.h"
 #include "host/discovery/supervoxel_metrics.h"
 #include "host/io/atomic_file.h"
 #include "host/io/image_io.h"
@@ -65,10 +66,24 @@ void run_discover(const DiscoverOptions& o) {
                              {"height", in.video.K.height},
                              {"ground_truth", in.truth.has_value()},
                              {"methods", nlohmann::json::object()}};
+  // The pr.json: per method the per-frame precision and recall, their means, and the
+  // seconds spent (the spectral method's split into its stages).
+  nlohmann::json pr_out{{"frames", in.frame_ids}, {"methods", nlohmann::json::object()}};
   for (const discovery::SegmentationMethod* m : methods) {
     auto start = Clock::now();
-    const discovery::LabelVideo labels = discovery::segment_video(m->name, in.video);
+    nlohmann::json seconds = nlohmann::json::object();
+    discovery::LabelVideo labels;
+    if (m->name == "spectral") {
+      discovery::SpectralTimings st;
+      labels = discovery::spectral_segments(in.video, {}, {}, &st);
+      discovery::check_labels(in.video, labels);
+      seconds = {{"flow", st.flow},       {"affinities", st.affinities}, {"eigen", st.eigen},
+                 {"kmeans", st.kmeans},   {"labelling", st.labelling},   {"merge", st.merge}};
+    } else {
+      labels = discovery::segment_video(m->name, in.video);
+    }
     const double segment_ms = ms_since(start);
+    seconds["segment"] = segment_ms / 1000;
     start = Clock::now();
     const auto candidates = discovery::extract_candidates(in.video, labels, *plane);
     const double candidates_ms = ms_since(start);
@@ -91,6 +106,18 @@ void run_discover(const DiscoverOptions& o) {
       metrics["boundary_recall_2d"] = br.spatial;
       summary += fmt::format("; precision {:.3f} recall {:.3f} F1 {:.3f}", pr.precision_mean, pr.recall_mean,
                              pr.f1_mean);
+      seconds["candidates"] = candidates_ms / 1000;
+      seconds["total"] = (segment_ms + candidates_ms) / 1000;
+      nlohmann::json p = pr_json(pr);
+      pr_out["methods"][m->name] = {{"title", m->title},
+                                    {"precision", p["precision"]},
+                                    {"recall", p["recall"]},
+                                    {"f1", p["f1"]},
+                                    {"precision_mean", pr.precision_mean},
+                                    {"recall_mean", pr.recall_mean},
+                                    {"f1_mean", pr.f1_mean},
+                                    {"candidates", candidates.size()},
+                                    {"seconds", seconds}};
     }
     metrics_out["methods"][m->name] = std::move(metrics);
     for (const std::size_t t : overlay_frames(in.video.frames.size(), o.overlays))
@@ -100,6 +127,7 @@ void run_discover(const DiscoverOptions& o) {
   }
   io::write_text_atomic(o.out / "candidates.json", candidates_out.dump(1) + "\n");
   io::write_text_atomic(o.out / "metrics.json", metrics_out.dump(2) + "\n");
+  if (in.truth) io::write_text_atomic(o.out / "pr.json", pr_out.dump(2) + "\n");
   fmt::print("wrote {}\n", o.out.string());
 }
 

@@ -13,7 +13,12 @@ namespace slamm {
 namespace {
 
 void check_range(const io::RgbdDataset& dataset, const FrameRange& r) {
-  if (r.count == 0) throw InputError(dataset.path(), "--frames must be at least 1");
+  // D is spatio-temporal: one frame has no motion to use, and the evaluation compares the methods
+  // over frames.
+  if (dataset.size() < 2)
+    throw InputError(dataset.path(), fmt::format("the data set has {} frame(s); discovery needs at least 2",
+                                                 dataset.size()));
+  if (r.count < 2) throw InputError(dataset.path(), "--frames must be at least 2");
   if (r.stride == 0) throw InputError(dataset.path(), "--stride must be at least 1");
   const std::size_t last = r.first + (r.count - 1) * r.stride;
   if (last >= dataset.size())
@@ -51,6 +56,8 @@ DiscoveryInput load_discovery_input(const io::RgbdDataset& dataset, const FrameR
     const io::RgbdFrame f = dataset.load(range.first + i * range.stride);
     in.video.frames.push_back(to_discovery_frame(f, dataset.depth_scale()));
     in.frame_ids.push_back(f.id);
+    // A frame without depth (the support plane, the candidates' 3D shape and D's affinities need
+    // it) never gets here: RgbdDataset::load rejects it, naming the depth file.
     poses.push_back(f.ground_truth);
   }
   in.ground_truth_poses = std::all_of(poses.begin(), poses.end(), [](const auto& p) { return p.has_value(); });

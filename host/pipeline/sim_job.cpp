@@ -398,6 +398,18 @@ std::string SimSession::objects_json() const {
     objects.push_back(std::move(j));
   }
   out["objects"] = std::move(objects);
+  // Decals are flat (no body, fixed to the table top) but have their own mask ids: appearance
+  // alone cannot tell the paper sheet from an object.
+  nlohmann::json decals = nlohmann::json::array();
+  for (std::size_t i = 0; i < impl_->scene.decals.size(); ++i) {
+    const sim::Decal& d = impl_->scene.decals[i];
+    decals.push_back({{"name", d.name},
+                      {"id", decal_mask_id(i)},
+                      {"size", {d.size.x(), d.size.y()}},
+                      {"colour", rgb(d.appearance.color)},
+                      {"pose", pose_json(d.T_world_decal)}});
+  }
+  out["decals"] = std::move(decals);
   return out.dump(1) + "\n";
 }
 

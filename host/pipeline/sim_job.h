@@ -3,8 +3,10 @@
 //   camera-intrinsics.txt, frame-NNNNNN.{color,depth,pose}.txt/png as `slamm fuse` reads them,
 //   frame-rate.txt          the camera's rate in Hz, so that readers time the frames right
 //   frame-NNNNNN.mask.png   16-bit instance ids (host/sim/scene_renderer.h: 0 = background,
-//                           1..N = objects in scene order, 1000 + l = robot link l)
-//   objects.json            per object: name, mask id, shape, size, colour, world pose per frame
+//                           1..N = objects in scene order, 500 + d = decal d, 1000 + l = robot
+//                           link l)
+//   objects.json            per object: name, mask id, shape, size, colour, world pose per frame;
+//                           per decal (`decals`): name, mask id, size, colour, world pose
 //   robot.json              joint names; positions (and velocities) per frame; commands run
 // The camera runs at the scene camera's fps (20 in the default scene): each frame the physics
 // advances 1/fps (50 ms) while the robot executes its current command.

@@ -209,8 +209,10 @@ SimPixel render_pixel(const RenderWorld& world, const Intrinsics& k,
   if (nearest->decal_target && best.normal.z() > 0.5) {
     for (const RenderDecal& d : world.decals) {
       const Vector3d q = d.T_world_decal.inverse() * point;
-      if (std::abs(q.x()) <= d.half_size.x() && std::abs(q.y()) <= d.half_size.y())
+      if (std::abs(q.x()) <= d.half_size.x() && std::abs(q.y()) <= d.half_size.y()) {
         colour = albedo(d.appearance, q, seed);
+        out.id = d.id;
+      }
     }
   }
   Vector3d light = Vector3d::Zero();

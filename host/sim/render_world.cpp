@@ -88,6 +88,9 @@ SimState initial_sim_state(const sim::Scene& scene) {
 }
 
 std::uint32_t object_mask_id(std::size_t object) { return static_cast<std::uint32_t>(object + 1); }
+std::uint32_t decal_mask_id(std::size_t decal) {
+  return SLAMM_SIM_DECAL_ID_BASE + static_cast<std::uint32_t>(decal);
+}
 std::uint32_t robot_mask_id(std::size_t link) {
   return SLAMM_SIM_ROBOT_ID_BASE + static_cast<std::uint32_t>(link);
 }
@@ -139,8 +142,10 @@ RenderWorld build_render_world(const sim::Scene& scene, const robot::RobotModel&
     }
   }
 
-  for (const auto& d : scene.decals)
-    world.decals.push_back({d.T_world_decal, d.size / 2, d.appearance});
+  for (std::size_t i = 0; i < scene.decals.size(); ++i) {
+    const auto& d = scene.decals[i];
+    world.decals.push_back({d.T_world_decal, d.size / 2, d.appearance, decal_mask_id(i)});
+  }
   return world;
 }
 

@@ -45,6 +45,7 @@ struct RenderDecal {
   sim::Pose T_world_decal = sim::Pose::Identity();
   Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
   sim::Appearance appearance;
+  std::uint32_t id = 0;  // instance mask id where it shows (decal_mask_id)
 };
 
 struct RenderWorld {
@@ -54,8 +55,10 @@ struct RenderWorld {
   std::uint64_t seed = 0;  // the scene seed (noise textures, depth noise)
 };
 
-// Mask id of object i (0-based, the scene's order) and of robot link l (description order).
+// Mask id of object i (0-based, the scene's order), of decal d (the scene's decal order) and of
+// robot link l (description order).
 std::uint32_t object_mask_id(std::size_t object);
+std::uint32_t decal_mask_id(std::size_t decal);
 std::uint32_t robot_mask_id(std::size_t link);
 
 // Throws std::invalid_argument when state.object_poses does not have one pose per object.

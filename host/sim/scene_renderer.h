@@ -4,9 +4,9 @@
 // instance mask, applies the scene's Kinect-like depth noise, and reads the frame back - depth both
 // in float metres and in the data sets' uint16 millimetres.
 //
-// Mask ids (shaders/include/sim_render.h): 0 = floor, table, decals and misses; 1..N = the
-// scene's objects in order (object_mask_id); 1000 + l = robot link l of the description
-// (robot_mask_id). The mask and the ideal depth are ground truth: noise drops depth readings,
+// Mask ids (shaders/include/sim_render.h): 0 = floor, table and misses; 1..N = the scene's
+// objects in order (object_mask_id); 500 + d = decal d of the scene, where it shows on the table
+// top (decal_mask_id); 1000 + l = robot link l of the description (robot_mask_id). The mask and the ideal depth are ground truth: noise drops depth readings,
 // never mask pixels.
 //
 // One frame at a time: prepare() writes host-visible buffers the GPU reads, so the previous

@@ -130,6 +130,7 @@ std::vector<gpu::SimPrimitive> pack_primitives(const RenderWorld& world) {
     set_appearance(p, d.appearance);
     p.bounds = vec4(0, 0, 0, -1);
     p.kind = SLAMM_SIM_DECAL;
+    p.id = d.id;
     out.push_back(p);
   }
   return out;

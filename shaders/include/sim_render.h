@@ -27,10 +27,13 @@ SLAMM_GPU_BEGIN
 // SimPrimitive.flags
 #define SLAMM_SIM_DECAL_TARGET 1u
 
-// Instance mask ids: 0 is the static world (floor, table, decals) and misses; scene objects are
-// 1..N in the scene's order (every part of a compound carries its object's id); robot links are
+// Instance mask ids: 0 is the static world (floor, table) and misses; scene objects are 1..N in
+// the scene's order (every part of a compound carries its object's id); decals (the paper sheet)
+// are SLAMM_SIM_DECAL_ID_BASE + their index in the scene's decal list, where they show on the
+// table top (a decal is flat: appearance alone cannot tell it from an object); robot links are
 // SLAMM_SIM_ROBOT_ID_BASE + their index in the robot description's link list. Everything fits
 // 16 bits, so masks can be stored as 16-bit PNGs.
+#define SLAMM_SIM_DECAL_ID_BASE 500u
 #define SLAMM_SIM_ROBOT_ID_BASE 1000u
 
 struct SimPrimitive {

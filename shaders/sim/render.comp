@@ -136,6 +136,7 @@ void main() {
   const float cos_view = abs(dot(n, u));
 
   vec3 albedo = sim_albedo(prim, to_local(prim, point), p.texture_seed);
+  uint id = prim.id;
   if ((prim.flags & SLAMM_SIM_DECAL_TARGET) != 0u && n_local.z > 0.5) {
     // Later decals lie on top of earlier ones.
     for (uint k = 0u; k < p.decal_count; ++k) {
@@ -143,6 +144,7 @@ void main() {
       const vec3 q = to_local(decal, point);
       if (abs(q.x) <= decal.size.x && abs(q.y) <= decal.size.y) {
         albedo = sim_albedo(decal, q, p.texture_seed);
+        id = decal.id;
       }
     }
   }
@@ -154,6 +156,6 @@ void main() {
 
   depth[i] = best / ray_length;
   rgba[i] = packUnorm4x8(vec4(linear_to_srgb(albedo * light), 1.0));
-  mask[i] = prim.id;
+  mask[i] = id;
   incidence[i] = cos_view;
 }

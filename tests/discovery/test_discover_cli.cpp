@@ -4,6 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -81,6 +82,13 @@ TEST_F(DiscoverCli, FhWritesCandidatesMetricsAndOverlays) {
   EXPECT_GT(fh["boundary_recall_2d"].get<double>(), 0.3);
   EXPECT_LE(fh["boundary_recall"].get<double>(), 1.0);
   EXPECT_GT(fh["ms"]["segment"].get<double>(), 0.0);
+  const auto pr = read_json(out.path() / "pr.json");
+  const auto& fh_pr = pr["methods"]["fh"];
+  ASSERT_EQ(fh_pr["precision"].size(), static_cast<std::size_t>(kFrames));
+  ASSERT_EQ(fh_pr["recall"].size(), static_cast<std::size_t>(kFrames));
+  for (const char* key : {"precision_mean", "recall_mean", "f1_mean"}) EXPECT_TRUE(fh_pr.contains(key)) << key;
+  EXPECT_GT(fh_pr["seconds"]["segment"].get<double>(), 0.0);
+  EXPECT_GT(fh_pr["seconds"]["total"].get<double>(), 0.0);
 
   for (const char* name : {"fh_000000.png", "fh_000003.png"}) {
     const cv::Mat overlay = cv::imread((out.path() / "overlay" / name).string());
@@ -100,6 +108,38 @@ TEST_F(DiscoverCli, BadInputsAreOneLineErrors) {
   expect_one_line_error(run_slamm("discover --dataset " + dataset() + to + " --frames 2 --first 1 --stride 3"),
                         "--stride 3");
   expect_one_line_error(run_slamm("discover --dataset " + dataset() + to + " --stride 0"), "--stride");
+  expect_one_line_error(run_slamm("discover --dataset " + dataset() + to + " --frames 1"), "--frames must be at least 2");
+}
+
+// A copy of the first `frames` frames of the simulated data set (colour, depth, pose), without masks.
+void copy_frames(const std::filesystem::path& from, const std::filesystem::path& to, int frames) {
+  namespace fs = std::filesystem;
+  for (const char* f : {"camera-intrinsics.txt", "frame-rate.txt"})
+    if (fs::exists(from / f)) fs::copy_file(from / f, to / f);
+  for (int i = 0; i < frames; ++i) {
+    char id[32];
+    std::snprintf(id, sizeof id, "frame-%06d", i);
+    for (const char* ext : {".color.png", ".depth.png", ".pose.txt"})
+      fs::copy_file(from / (std::string(id) + ext), to / (std::string(id) + ext));
+  }
+}
+
+TEST_F(DiscoverCli, ADataSetOfOneFrameIsAOneLineError) {
+  const test::TempDir one, out;
+  copy_frames(data_->path(), one.path(), 1);
+  expect_one_line_error(run_slamm("discover --dataset '" + one.path().string() + "' --out '" + out.path().string() +
+                                  "' --frames 1"),
+                        "discovery needs at least 2");
+}
+
+TEST_F(DiscoverCli, FramesWithoutDepthAreAOneLineError) {
+  const test::TempDir no_depth, out;
+  copy_frames(data_->path(), no_depth.path(), 2);
+  const cv::Mat zeros(480, 640, CV_16UC1, cv::Scalar(0));
+  ASSERT_TRUE(cv::imwrite((no_depth.path() / "frame-000001.depth.png").string(), zeros));
+  expect_one_line_error(run_slamm("discover --dataset '" + no_depth.path().string() + "' --out '" +
+                                  out.path().string() + "' --frames 2 --method fh"),
+                        "depth is all zero");
 }
 
 }  // namespace

@@ -45,16 +45,19 @@ TEST(SupportPlane, NoneWithoutDepth) {
   EXPECT_FALSE(fit_support_plane(scene.video));
 }
 
-TEST(Candidates, TheBoxButNotTheTableTheFloorOrThePatchesOnThem) {
+TEST(Candidates, TheBoxAndTheFlatPatchButNotTheTableTheFloorOrTheFloorPatch) {
   std::mt19937 rng(test::fresh_seed());
   const auto scene = test::synthetic_table({kCamera}, 0.001, rng);
   const auto plane = fit_support_plane(scene.video);
   ASSERT_TRUE(plane);
   const auto cs = extract_candidates(scene.video, scene.labels, *plane);
-  ASSERT_EQ(cs.size(), 1u) << "only the box: the floor patch is below the table, the table patch flat on it";
+  ASSERT_EQ(cs.size(), 2u) << "the box and the table patch lying flat inside the view (like the paper's white "
+                              "sheet); the floor patch is below the table, the table far too large";
   const Candidate* box = find_label(cs, kBox);
   ASSERT_NE(box, nullptr);
   EXPECT_EQ(box->id, 0);
+  ASSERT_NE(find_label(cs, kTablePatch), nullptr);
+  EXPECT_LT(find_label(cs, kTablePatch)->height_m, 0.01);
   // Seen from above and in front: the top and the front face, so the x and y extents are full
   // and the height is the box's, less the percentiles' trim (2 %).
   EXPECT_NEAR(box->extents_m.x(), 0.10, 0.01);
@@ -75,18 +78,37 @@ TEST(Candidates, TheBoxButNotTheTableTheFloorOrThePatchesOnThem) {
   EXPECT_NEAR(cv::contourArea(box->contours.at(0)[0]), pixels, 0.1 * pixels);
 }
 
-TEST(Candidates, WithoutMinRiseFlatThingsOnTheTableCountButNotTheFloorPatch) {
+TEST(Candidates, FlatThingsCountOnlyInsideTheViewAndOnlyWhenAdmitted) {
   std::mt19937 rng(test::fresh_seed());
-  const auto scene = test::synthetic_table({kCamera}, 0.001, rng);
+  auto scene = test::synthetic_table({kCamera}, 0.001, rng);
   const auto plane = fit_support_plane(scene.video);
   ASSERT_TRUE(plane);
-  CandidateParams params;
-  params.min_rise_m = 0;
-  const auto cs = extract_candidates(scene.video, scene.labels, *plane, params);
-  ASSERT_EQ(cs.size(), 2u) << "the box and the table patch (like the paper's white sheet)";
+  // A piece of the table top of object size cut by the view's bottom-left corner: what a method
+  // that splits the table leaves at the image border. Flat and at the border: not a candidate.
+  constexpr int kTablePiece = 6;
+  cv::Mat1i& l = scene.labels[0];
+  const cv::Rect corner(0, l.rows - 30, 40, 30);
+  int piece = 0;
+  for (int y = corner.y; y < corner.br().y; ++y)
+    for (int x = corner.x; x < corner.br().x; ++x)
+      if (l(y, x) == test::kTable) l(y, x) = kTablePiece, ++piece;
+  ASSERT_GT(piece, 600) << "the corner must show the table";
+  const auto cs = extract_candidates(scene.video, scene.labels, *plane);
+  ASSERT_EQ(cs.size(), 2u);
   EXPECT_EQ(cs[0].label, kBox) << "ids follow the labels";
   EXPECT_EQ(cs[1].label, kTablePatch);
   EXPECT_EQ(cs[1].id, 1);
+  EXPECT_EQ(find_label(cs, kTablePiece), nullptr) << "a flat piece at the image border is the table";
+  // The same piece, were it allowed to touch the border in every frame, would count.
+  CandidateParams border_ok;
+  border_ok.max_flat_border_share = 1.0;
+  EXPECT_NE(find_label(extract_candidates(scene.video, scene.labels, *plane, border_ok), kTablePiece), nullptr);
+  // Without flat items, the box alone.
+  CandidateParams no_flat;
+  no_flat.admit_flat = false;
+  const auto only_box = extract_candidates(scene.video, scene.labels, *plane, no_flat);
+  ASSERT_EQ(only_box.size(), 1u);
+  EXPECT_EQ(only_box[0].label, kBox);
 }
 
 TEST(Candidates, ASpatioTemporalSegmentIsOneCandidateWithAContourPerFrameInOneWorldFrame) {
@@ -112,7 +134,14 @@ TEST(Candidates, LabelVideoOfTheCandidatesKeepsOnlyTheirPixels) {
   ASSERT_EQ(called.size(), 1u);
   EXPECT_EQ(cv::countNonZero(called[0] == kBox), cv::countNonZero(scene.labels[0] == kBox));
   EXPECT_EQ(cv::countNonZero(called[0] == test::kTable), 0);
-  EXPECT_EQ(cv::countNonZero(called[0] == -1) + cv::countNonZero(called[0] == kBox), test::kWidth * test::kHeight);
+  // Every pixel is unlabelled or one of the candidates' (the box, and the flat patch now that flat
+  // items on the plane are admitted).
+  int kept = cv::countNonZero(called[0] == -1);
+  for (const Candidate& c : cs) {
+    EXPECT_EQ(cv::countNonZero(called[0] == c.label), cv::countNonZero(scene.labels[0] == c.label));
+    kept += cv::countNonZero(called[0] == c.label);
+  }
+  EXPECT_EQ(kept, test::kWidth * test::kHeight);
 }
 
 TEST(Candidates, MismatchedLabelsAreRejected) {

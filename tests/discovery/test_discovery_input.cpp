@@ -75,7 +75,7 @@ TEST(DiscoveryInput, RangesPastTheEndOrEmptyAreErrorsNamingTheFlags) {
   test::expect_input_error([&] { load_discovery_input(folder, {0, 5, 1}); }, dir.path(),
                            "--frames 5 --first 0 --stride 1 needs frame index 4, but the data set has 4 frames");
   test::expect_input_error([&] { load_discovery_input(folder, {2, 2, 2}); }, dir.path(), "needs frame index 4");
-  test::expect_input_error([&] { load_discovery_input(folder, {0, 0, 1}); }, dir.path(), "--frames must be at least 1");
+  test::expect_input_error([&] { load_discovery_input(folder, {0, 0, 1}); }, dir.path(), "--frames must be at least 2");
   test::expect_input_error([&] { load_discovery_input(folder, {0, 2, 0}); }, dir.path(), "--stride must be at least 1");
 }
 

@@ -19,6 +19,27 @@ TEST(GroundTruthIds, MatchTheSimulatorsMasks) {
   EXPECT_TRUE(is_object_id(static_cast<std::uint16_t>(object_mask_id(5))));
   EXPECT_TRUE(is_robot_id(static_cast<std::uint16_t>(robot_mask_id(3))));
   EXPECT_FALSE(is_object_id(0));
+  // Decals (the paper sheet) are scene items: the evaluation counts them like objects.
+  EXPECT_EQ(decal_mask_id(0), kDecalMaskBase);
+  EXPECT_TRUE(is_object_id(static_cast<std::uint16_t>(decal_mask_id(0))));
+  EXPECT_TRUE(is_decal_id(static_cast<std::uint16_t>(decal_mask_id(2))));
+  EXPECT_FALSE(is_decal_id(static_cast<std::uint16_t>(object_mask_id(5))));
+  EXPECT_FALSE(is_robot_id(static_cast<std::uint16_t>(decal_mask_id(0))));
+  EXPECT_LT(object_mask_id(100), decal_mask_id(0));
+}
+
+TEST(PixelPr, ADecalIsASceneItemLikeAnObject) {
+  Mask truth(10, 10, std::uint16_t{0});
+  truth(cv::Rect(0, 0, 5, 4)) = static_cast<std::uint16_t>(decal_mask_id(0));  // the sheet, 20 px
+  truth(cv::Rect(6, 6, 2, 2)) = 1;                                             // an object, 4 px
+  cv::Mat1i d(10, 10, -1);
+  d(cv::Rect(0, 0, 5, 4)) = 3;  // the sheet found
+  const FramePr r = frame_pr(d, truth);
+  EXPECT_EQ(r.truth, 24u);
+  EXPECT_EQ(r.called, 20u);
+  EXPECT_EQ(r.matched, 20u);
+  EXPECT_DOUBLE_EQ(r.precision, 1.0);
+  EXPECT_DOUBLE_EQ(r.recall, 20.0 / 24.0);
 }
 
 // Object 1 in rows 0-3 x cols 0-3, object 2 in rows 6-7 x cols 6-7, the robot along row 9.

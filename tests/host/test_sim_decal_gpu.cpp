@@ -45,7 +45,7 @@ double distance_to_decal(const sim::Decal& d, const Vector3d& p_world) {
   return std::hypot(dx, dy);
 }
 
-// Pixels whose ray meets the table top inside the decal (mask 0: nothing in front of it).
+// Pixels whose ray meets the table top inside the decal (mask decal_mask_id: nothing in front of it).
 std::vector<std::size_t> decal_pixels(const SimFrame& f, const sim::Decal& d) {
   std::vector<std::size_t> out;
   const auto& k = f.intrinsics;
@@ -145,7 +145,8 @@ TEST_F(SimDecalGpu, PokingTheObjectNearestThePaperLeavesThePaperAsItWas) {
   const std::vector<std::size_t> pixels = decal_pixels(before, paper);
   std::size_t compared = 0, changed = 0, white = 0;
   for (const std::size_t i : pixels) {
-    if (before.mask.pixels[i] != 0 || after.mask.pixels[i] != 0) continue;  // an object covers it
+    if (before.mask.pixels[i] != decal_mask_id(0) || after.mask.pixels[i] != decal_mask_id(0))
+      continue;  // an object covers it
     ++compared;
     changed += before.rgba.pixels[i] != after.rgba.pixels[i] ||
                before.depth_ideal.pixels[i] != after.depth_ideal.pixels[i];
@@ -158,6 +159,30 @@ TEST_F(SimDecalGpu, PokingTheObjectNearestThePaperLeavesThePaperAsItWas) {
   EXPECT_GT(compared, 1000u) << "the paper must be in view";
   EXPECT_GT(white, compared * 9 / 10) << "these pixels must show the white paper";
   EXPECT_EQ(changed, 0u);
+}
+
+// The mask names the decal where it shows: decal_mask_id(d), neither the table's 0 nor an object's
+// id; every pixel inside the sheet's rectangle is the sheet's or an object's standing on it.
+TEST_F(SimDecalGpu, ThePaperHasItsOwnMaskId) {
+  const sim::Scene scene = noiseless_default_scene();
+  ASSERT_FALSE(scene.decals.empty());
+  const hardware::SimRobot robot(scene);
+  SceneRenderer renderer(context(), scene, robot.model(), {.draw_robot = false});
+  const SimFrame f = renderer.render(initial_sim_state(scene));
+  const std::vector<std::size_t> pixels = decal_pixels(f, scene.decals.front());
+  ASSERT_GT(pixels.size(), 1000u) << "the paper must be in view";
+  std::size_t paper = 0, covered = 0;
+  for (const std::size_t i : pixels) {
+    const std::uint32_t id = f.mask.pixels[i];
+    if (id == decal_mask_id(0)) ++paper;
+    else if (id >= 1 && id <= scene.objects.size()) ++covered;
+  }
+  EXPECT_EQ(decal_mask_id(0), 500u);
+  EXPECT_EQ(paper + covered, pixels.size()) << "pixels inside the sheet with the table's or a robot id";
+  EXPECT_GT(paper, pixels.size() / 2);
+  // Outside every decal, the table top keeps 0.
+  const auto table_pixels = std::count(f.mask.pixels.begin(), f.mask.pixels.end(), 0u);
+  EXPECT_GT(table_pixels, 1000);
 }
 
 }  // namespace

@@ -214,7 +214,7 @@ TEST_F(SimRenderGpu, MaskIdsNameTheSurfaceEveryPixelLandsOn) {
   const auto links = robot::link_poses(baxter, state.robot);
   const auto table = sim::table_boxes(scene.table);
   std::vector<std::size_t> per_id(scene.objects.size() + 1, 0);
-  std::size_t robot_pixels = 0, off_surface = 0;
+  std::size_t robot_pixels = 0, decal_pixels = 0, off_surface = 0;
   double worst = 0;
   for (int y = 0; y < f.intrinsics.height; ++y) {
     for (int x = 0; x < f.intrinsics.width; ++x) {
@@ -236,6 +236,13 @@ TEST_F(SimRenderGpu, MaskIdsNameTheSurfaceEveryPixelLandsOn) {
         }
         d = std::abs(d);
         ++per_id[id];
+      } else if (id >= decal_mask_id(0) && id < decal_mask_id(scene.decals.size())) {
+        // A decal: on the table top's plane, inside the decal's rectangle.
+        const auto& decal = scene.decals[id - decal_mask_id(0)];
+        const Vector3d q = decal.T_world_decal.inverse() * p;
+        d = std::abs(q.z()) + std::max(0.0, std::abs(q.x()) - decal.size.x() / 2) +
+            std::max(0.0, std::abs(q.y()) - decal.size.y() / 2);
+        ++decal_pixels;
       } else {
         ASSERT_GE(id, 1000u) << "unknown id at (" << x << ", " << y << ")";
         const std::size_t link = id - 1000;
@@ -258,6 +265,7 @@ TEST_F(SimRenderGpu, MaskIdsNameTheSurfaceEveryPixelLandsOn) {
     EXPECT_GT(per_id[i], 10u) << scene.objects[i - 1].name << " must be visible in the head camera";
   }
   EXPECT_GT(robot_pixels, 1000u) << "the reaching arm must be in view";
+  EXPECT_GT(decal_pixels, 100u) << "the paper decal must be in view with its own id";
 }
 
 // ---- The depth noise model ----------------------------------------------------------------
