@@ -1,3 +1,18 @@
-# Tests of host/discovery. Split in two files while two people build it side by side.
-include(${CMAKE_CURRENT_SOURCE_DIR}/tests_candidates.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/tests_segmentation.cmake)
+# Tests of host/discovery: candidates, evaluation, FH, the spectral superpixels, GBH and
+# `slamm discover`. Two synthetic inputs: a ray-cast table with a box, a flat patch and a floor
+# patch; and coloured rectangles moving over a textured background.
+add_library(slamm_discovery_test_scenes STATIC synthetic_table.cpp moving_rectangles.cpp)
+target_include_directories(slamm_discovery_test_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slamm_discovery_test_scenes PUBLIC slamm_discovery PRIVATE slamm_warnings)
+slamm_test(test_discovery_candidates "unit" test_discovery_candidates.cpp)
+slamm_test(test_discovery_metrics "unit" test_discovery_metrics.cpp)
+slamm_test(test_fh_segmentation "unit" test_fh_segmentation.cpp)
+slamm_test(test_discovery_input "unit" test_discovery_input.cpp)
+slamm_test(test_segmentation_units "unit" test_segmentation_units.cpp)
+slamm_test(test_spectral_superpixels "unit" test_spectral_superpixels.cpp)
+slamm_test(test_gbh "unit" test_gbh.cpp)
+slamm_test(test_discover_cli "e2e" test_discover_cli.cpp)
+foreach(t test_discovery_candidates test_discovery_metrics test_fh_segmentation test_discovery_input
+          test_segmentation_units test_spectral_superpixels test_gbh test_discover_cli)
+  target_link_libraries(${t} PRIVATE slamm_discovery slamm_discovery_test_scenes)
+endforeach()
