@@ -19,6 +19,11 @@ std::string rigidity_problem(const Eigen::Matrix4d& m, double tolerance = 1e-3);
 
 // The nearest rotation (SVD) with the same translation: removes text-file rounding.
 Pose orthonormalized(const Eigen::Matrix4d& m);
+// The same for a pose that came out of arithmetic. Isometry3d's inverse() is the transpose,
+// so a rotation that is off orthonormal by E does not cancel in A * (A.inverse() * B): the
+// result is off by about 3E. A tracker that feeds each estimate back as the next reference
+// triples the error every frame; re-projecting its outputs keeps it at rounding level.
+inline Pose orthonormalized(const Pose& pose) { return orthonormalized(pose.matrix()); }
 
 // Exponential map of a twist (v, w) - translation first, rotation second - to a pose.
 Pose exp_se3(const Vector6d& twist);

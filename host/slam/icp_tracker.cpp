@@ -89,7 +89,11 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
   const Intrinsics& k0 = live[0].intrinsics;
   result.inlier_ratio = last.inliers / (static_cast<double>(k0.width) * k0.height);
   result.rms_error = last.inliers > 0 ? std::sqrt(last.error / last.inliers) : 0;
-  const Pose estimate = world_from_ref * ref_from_live;
+  // Re-projected onto SO(3): this estimate is the next frame's reference pose, and without
+  // it rounding in the rotation grows threefold per frame (see orthonormalized()) until the
+  // ray casts, which take the transpose as the inverse, are cast from a skewed camera (the
+  // tracking runaway that hit every sequence ~25 frames after tracking started).
+  const Pose estimate = orthonormalized(world_from_ref * ref_from_live);
   const Pose jump = guess.inverse() * estimate;
   const double jump_deg = rotation_degrees(jump);
   if (result.inlier_ratio < params_.min_inlier_ratio) {

@@ -25,13 +25,15 @@ using test::TempDir;
 
 TEST(FuseCli, TracksASyntheticSequenceAndWritesEveryOutput) {
   const TempDir data, out;
-  test::write_synthetic_sequence(data.path(), 20);
+  // 40 frames: tracking used to run away ~25 frames in (rotation rounding growing threefold per
+  // frame, see orthonormalized() in host/core/pose.h), so 20 frames could not show it.
+  test::write_synthetic_sequence(data.path(), 40);
   const auto r = run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
                            "' --resolution 128 --volume-size 2.4");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("frame 20/20"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frame 40/40"), std::string::npos) << r.out;
   const auto metrics = read_json(out.path() / "metrics.json");
-  EXPECT_EQ(metrics["frames"], 20);
+  EXPECT_EQ(metrics["frames"], 40);
   EXPECT_EQ(metrics["tracking_failures"], 0);
   // Exact depth and a 1.9 cm voxel grid: the trajectory stays within a few millimetres.
   EXPECT_LT(metrics["ate_rmse_m"].get<double>(), 0.005) << metrics.dump(2);
@@ -44,7 +46,7 @@ TEST(FuseCli, TracksASyntheticSequenceAndWritesEveryOutput) {
   std::ifstream traj(out.path() / "trajectory.txt");
   int lines = 0;
   for (std::string line; std::getline(traj, line);) lines += !line.empty() && line[0] != '#';
-  EXPECT_EQ(lines, 20);
+  EXPECT_EQ(lines, 40);
   // Ray casts every 10th frame, PLY and a valid glTF.
   EXPECT_FALSE(cv::imread((out.path() / "raycast" / "000010.png").string()).empty());
   EXPECT_GT(std::filesystem::file_size(out.path() / "scene.ply"), 1000u);

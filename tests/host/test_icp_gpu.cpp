@@ -107,6 +107,26 @@ TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
   }
 }
 
+TEST_F(IcpGpu, EstimateIsRigidWhenTheReferencePoseIsNot) {
+  // The scene pipeline feeds each estimate back as the next reference pose and guess. A rotation
+  // off orthonormal by e came back off by ~3e (the inverse of an isometry is its transpose), so
+  // rounding grew threefold per frame and tracking ran away ~25 frames in. One frame with e = 1e-6
+  // shows it: the estimate must be rigid to rounding, not 3e-6 off.
+  std::mt19937 scene_rng(12345);
+  make_volume(test::analytic_grid(test::random_scene(scene_rng), 128, 1.6, kVolumePose));
+  const IcpTracker tracker(context(), kK);
+  engine::Stream s(context());
+  const Pose a = random_motion(0.02, 2.0), b = a * random_motion(0.01, 0.5);
+  const auto ref = cast(a), live = cast(b);
+  Pose skewed = a;
+  skewed.linear().col(0) *= 1.0 + 1e-6;
+  ASSERT_FALSE(rigidity_problem(skewed.matrix(), 1e-7).empty());
+  const TrackResult r = tracker.track(s, live.pyramid(), ref.pyramid(), skewed, skewed);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(rigidity_problem(r.world_from_live.matrix(), 1e-12), "");
+  EXPECT_LT((b.inverse() * r.world_from_live).translation().norm(), 1e-3);
+}
+
 TEST_F(IcpGpu, ReportsFailureInsteadOfAPose) {
   make_volume(test::analytic_grid(test::random_scene(rng), 96, 1.6, kVolumePose));
   const IcpTracker tracker(context(), kK);
