@@ -32,6 +32,7 @@ add_library(slamm_host STATIC
   slam/preprocessor.cpp
   slam/synthetic_frame.cpp
   slam/raycaster.cpp
+  slam/reference_pyramid.cpp
   slam/scene_slam.cpp
   slam/tsdf_integrator.cpp
   slam/tsdf_reference.cpp

@@ -21,6 +21,7 @@
 #include "host/slam/icp_tracker.h"
 #include "host/slam/preprocessor.h"
 #include "host/slam/raycaster.h"
+#include "host/slam/reference_pyramid.h"
 #include "host/slam/tsdf_integrator.h"
 #include "host/slam/tsdf_volume.h"
 #include "host/slam/synthetic_frame.h"
@@ -100,6 +101,7 @@ void run(const Options& o) {
   const TsdfIntegrator integrator(context, k);
   const Raycaster raycaster(context), raycaster_every_brick(context, false);
   const IcpTracker tracker(context, k);
+  const ReferencePyramid reference(context, k, PreprocessParams{});
   for (const int n : o.resolutions) {
     const std::string tag = fmt::format("_{}", n);
     TsdfVolume volume(context, {n, 3.0, Pose(Eigen::Translation3d(-1.5, -1.5, 0.2)), 5.0, 100.0f});
@@ -121,6 +123,10 @@ void run(const Options& o) {
     });
     samples.measure(stream, o, tag + "_3_levels", "", [&](engine::Stream& s) {
       for (const auto& m : maps) raycaster.record(s, volume, m, Pose::Identity());
+    });
+    // What E uses: one cast and the coarse levels derived from it (compare with _3_levels).
+    samples.measure(stream, o, tag + "_in_reference", "reference_pyramid" + tag, [&](engine::Stream& s) {
+      reference.record(s, raycaster, volume, Pose::Identity());
     });
     // One Gauss-Newton iteration of E at level 0 (a frame takes up to 10 + 5 + 4).
     const auto& l0 = pre.level(0);

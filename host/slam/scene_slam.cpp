@@ -23,20 +23,12 @@ SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, con
       integrator_(context, intrinsics),
       raycaster_(context),
       tracker_(context, intrinsics, config.icp),
+      reference_(context, intrinsics, config.preprocess),
       stream_(context),
       pose_(initial) {
-  for (int l = 0; l < 3; ++l) reference_.emplace_back(context, intrinsics.level(l));
   stream_.begin();
   volume_.clear(stream_);
   stream_.submit_and_wait();
-}
-
-TrackingPyramid SceneSlam::reference_pyramid() const {
-  TrackingPyramid p;
-  for (std::size_t l = 0; l < 3; ++l) {
-    p[l] = {&reference_[l].vertex, &reference_[l].normal, &reference_[l].intensity, reference_[l].intrinsics};
-  }
-  return p;
 }
 
 TrackingPyramid SceneSlam::live_pyramid() const {
@@ -62,7 +54,7 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
 
   // E: against the model as seen from the last pose. The first frame has no model yet.
   if (fused_ > 0) {
-    const TrackResult r = tracker_.track(stream_, live_pyramid(), reference_pyramid(), pose_, pose_);
+    const TrackResult r = tracker_.track(stream_, live_pyramid(), reference_.tracking(), pose_, pose_);
     report.track_ms = r.gpu_ms;
     report.tracked = r.ok;
     report.failure = r.failure;
@@ -83,7 +75,7 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
     integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal,
                        preprocessor_.rgba(), nullptr,
                        pose_, config_.range);
-    for (const auto& maps : reference_) raycaster_.record(stream_, volume_, maps, pose_, config_.range);
+    reference_.record(stream_, raycaster_, volume_, pose_, config_.range);
     stream_.submit_and_wait();
     report.integrate_ms = sum_ms(stream_, "integrate");
     report.raycast_ms = sum_ms(stream_, "raycast");

@@ -16,6 +16,7 @@
 #include "host/slam/icp_tracker.h"
 #include "host/slam/preprocessor.h"
 #include "host/slam/raycaster.h"
+#include "host/slam/reference_pyramid.h"
 #include "host/slam/tsdf_integrator.h"
 #include "host/slam/tsdf_volume.h"
 
@@ -52,11 +53,10 @@ class SceneSlam {
   const Pose& pose() const noexcept { return pose_; }
   const TsdfVolume& volume() const noexcept { return volume_; }
   // The model ray cast at the current pose, full resolution (the virtual image).
-  const RaycastMaps& virtual_view() const noexcept { return reference_[0]; }
+  const RaycastMaps& virtual_view() const noexcept { return reference_.level0(); }
   std::size_t frames() const noexcept { return frames_; }
 
  private:
-  TrackingPyramid reference_pyramid() const;
   TrackingPyramid live_pyramid() const;
 
   SceneSlamConfig config_;
@@ -65,7 +65,7 @@ class SceneSlam {
   TsdfIntegrator integrator_;
   Raycaster raycaster_;
   IcpTracker tracker_;
-  std::vector<RaycastMaps> reference_;
+  ReferencePyramid reference_;
   engine::Stream stream_;
   Pose pose_;
   std::size_t frames_ = 0;

@@ -14,6 +14,7 @@
 #include "host/core/gpu_image.h"
 #include "host/slam/preprocess_reference.h"
 #include "host/slam/raycaster.h"
+#include "host/slam/reference_pyramid.h"
 #include "host/slam/synthetic_frame.h"
 #include "host/slam/tsdf_integrator.h"
 #include "host/slam/tsdf_reference.h"
@@ -130,6 +131,49 @@ TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
     EXPECT_GT(hits, cpu.depth.size() / 6);
     // A ray grazing a silhouette may take one more or one fewer voxel step on one side.
     EXPECT_LE(bad, cpu.depth.size() / 200) << bad << " pixels differ (trial " << trial << ")";
+  }
+}
+
+TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
+  // E's reference: level 0 is the ray cast itself; levels 1 and 2 must be what the CPU
+  // preprocess reference makes of that cast (block pyramid, vertex and normal maps).
+  const Scene scene = random_scene(rng);
+  const TsdfGrid grid = analytic_grid(scene, 96, 1.6, kVolumePose);
+  TsdfVolume volume(context(), {96, 1.6, kVolumePose, 4.0, 100.0f});
+  volume.upload(context(), grid);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Vector6d twist;
+  twist << 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng);
+  const Pose pose = exp_se3(twist);
+  const PreprocessParams params;
+  const ReferencePyramid pyramid(context(), kK, params);
+  engine::Stream s(context());
+  s.begin();
+  pyramid.record(s, raycaster, volume, pose);
+  s.submit_and_wait();
+  const TrackingPyramid levels = pyramid.tracking();
+  const auto cast0 = read_back(context(), pyramid.level0());
+  EXPECT_EQ(levels[0].vertex, &pyramid.level0().vertex);
+  reference::Level fine{cast0.depth, cast0.intensity};
+  for (std::size_t l = 1; l < levels.size(); ++l) {
+    const Intrinsics& k = levels[l].intrinsics;
+    ASSERT_EQ(k.width, kK.level(static_cast<int>(l)).width);
+    const reference::Level coarse = reference::pyramid_down(fine, params);
+    const auto vertex = reference::vertex_map(coarse.depth, k);
+    const auto normal = reference::normal_map(vertex, params);
+    const auto gpu_vertex = download_image<glm::vec4>(context(), *levels[l].vertex, k.width, k.height);
+    const auto gpu_normal = download_image<glm::vec4>(context(), *levels[l].normal, k.width, k.height);
+    const auto gpu_intensity = download_image<float>(context(), *levels[l].intensity, k.width, k.height);
+    std::size_t valid = 0, bad = 0;
+    for (std::size_t i = 0; i < vertex.size(); ++i) {
+      valid += vertex.pixels[i].w > 0;
+      bad += glm::distance(vertex.pixels[i], gpu_vertex.pixels[i]) > 1e-5f ||
+             glm::distance(normal.pixels[i], gpu_normal.pixels[i]) > 1e-4f ||
+             std::abs(coarse.intensity.pixels[i] - gpu_intensity.pixels[i]) > 1e-5f;
+    }
+    EXPECT_GT(valid, vertex.size() / 6) << "level " << l;
+    EXPECT_EQ(bad, 0u) << "level " << l;
+    fine = coarse;
   }
 }
 
