@@ -47,18 +47,29 @@ bool sample_ref(vec2 uv, out float value) {
   return true;
 }
 
-void accumulate(inout float terms[SLAMM_ICP_TERMS], float j[6], float r, float w) {
-  int k = 0;
-  for (int a = 0; a < 6; ++a) {
-    for (int b = a; b < 6; ++b) terms[k++] += w * j[a] * j[b];
-  }
-  for (int a = 0; a < 6; ++a) terms[21 + a] += w * j[a] * r;
-  terms[27] += w * r * r;
+// The 29 partial sums in named vectors with constant indices: a float[29] indexed in a loop
+// became per-lane scratch memory on lavapipe and cost more than half of the whole reduction.
+// Layout (SLAMM_ICP_TERMS): J^T W J upper triangle row by row (0-20), J^T W r (21-26), the
+// weighted squared error (27), the inlier count (28).
+struct Sums {
+  vec4 s0, s1, s2, s3, s4, s5, s6;
+  float count;
+};
+
+// One residual r with weight w and Jacobian (jv, jw) (translation, rotation parts).
+void accumulate(inout Sums t, vec3 jv, vec3 jw, float r, float w) {
+  const vec3 wv = w * jv, ww = w * jw;
+  t.s0 += wv.x * vec4(jv, jw.x);                                      // (0,0) (0,1) (0,2) (0,3)
+  t.s1 += vec4(wv.x * jw.y, wv.x * jw.z, wv.y * jv.y, wv.y * jv.z);   // (0,4) (0,5) (1,1) (1,2)
+  t.s2 += vec4(wv.y * jw, wv.z * jv.z);                               // (1,3) (1,4) (1,5) (2,2)
+  t.s3 += vec4(wv.z * jw, ww.x * jw.x);                               // (2,3) (2,4) (2,5) (3,3)
+  t.s4 += vec4(ww.x * jw.y, ww.x * jw.z, ww.y * jw.y, ww.y * jw.z);   // (3,4) (3,5) (4,4) (4,5)
+  t.s5 += vec4(ww.z * jw.z, wv * r);                                  // (5,5) J^T r 0-2
+  t.s6 += vec4(ww * r, w * r * r);                                    // J^T r 3-5, error
 }
 
 void main() {
-  float terms[SLAMM_ICP_TERMS];
-  for (int k = 0; k < SLAMM_ICP_TERMS; ++k) terms[k] = 0.0;
+  Sums t = Sums(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), 0.0);
 
   const uint stride = gl_NumWorkGroups.x * kLocalX;
   for (uint i = gl_GlobalInvocationID.x; i < p.size.x * p.size.y; i += stride) {
@@ -78,10 +89,8 @@ void main() {
               dot(nq, nr.xyz) >= p.min_normal_cos) {
             // Point-to-plane.
             const float rg = p.geometric_scale * dot(nr.xyz, q - pr.xyz);
-            const vec3 jn = p.geometric_scale * nr.xyz, jw = p.geometric_scale * cross(q, nr.xyz);
-            float jg[6] = float[6](jn.x, jn.y, jn.z, jw.x, jw.y, jw.z);
-            accumulate(terms, jg, rg, huber_weight(rg));
-            terms[28] += 1.0;
+            accumulate(t, p.geometric_scale * nr.xyz, p.geometric_scale * cross(q, nr.xyz), rg, huber_weight(rg));
+            t.count += 1.0;
             // Photometric, where the reference has a surface around pi(q).
             float i0, ix0, ix1, iy0, iy1;
             if (p.photometric_scale > 0.0 && sample_ref(uv, i0) && sample_ref(uv - vec2(1, 0), ix0) &&
@@ -91,9 +100,7 @@ void main() {
               const float iz = 1.0 / q.z;
               const vec3 g = vec3(grad.x * p.intrinsics.x * iz, grad.y * p.intrinsics.y * iz,
                                   -(grad.x * p.intrinsics.x * q.x + grad.y * p.intrinsics.y * q.y) * iz * iz);
-              const vec3 gw = cross(q, g);
-              float jp[6] = float[6](g.x, g.y, g.z, gw.x, gw.y, gw.z);
-              accumulate(terms, jp, rp, huber_weight(rp));
+              accumulate(t, g, cross(q, g), rp, huber_weight(rp));
             }
           }
         }
@@ -104,7 +111,11 @@ void main() {
   // Tree reduction of the workgroup's terms in shared memory.
   const uint lid = gl_LocalInvocationIndex;
   const uint count = kLocalX;
-  for (int k = 0; k < SLAMM_ICP_TERMS; ++k) sums[k][lid] = terms[k];
+  const vec4 rows[7] = vec4[7](t.s0, t.s1, t.s2, t.s3, t.s4, t.s5, t.s6);
+  for (int v = 0; v < 7; ++v) {
+    for (int c = 0; c < 4; ++c) sums[4 * v + c][lid] = rows[v][c];
+  }
+  sums[28][lid] = t.count;
   barrier();
   for (uint half_width = count / 2; half_width > 0; half_width /= 2) {
     if (lid < half_width) {
