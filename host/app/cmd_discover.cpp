@@ -13,7 +13,7 @@ namespace slamm::app {
 void add_discover_command(CLI::App& app) {
   auto o = std::make_shared<DiscoverOptions>();
   auto* cmd = app.add_subcommand("discover", "Propose objects from appearance (segments standing on the table); "
-                                             "write candidates, metrics and overlays");
+                                             "write candidates, metrics, segment pictures and the precision/recall plot");
   cmd->add_option("--dataset", o->dataset, "Frame-folder or TUM RGB-D data set")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
   // Names, counts and the frame range are checked by run_discover, so that a bad value is one
@@ -22,7 +22,10 @@ void add_discover_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames.count, "Number of frames K")->capture_default_str();
   cmd->add_option("--first", o->frames.first, "Index of the first frame in the data set")->capture_default_str();
   cmd->add_option("--stride", o->frames.stride, "Take every S-th frame")->capture_default_str();
-  cmd->add_option("--overlays", o->overlays, "Frames with an overlay PNG per method")->capture_default_str();
+  cmd->add_option("--overlays", o->overlays,
+                  "Frames with a segments PNG (OUT/segments/<method>_<frame>.png) per method, spread evenly; "
+                  "-1: every frame")
+      ->capture_default_str();
   std::map<std::string, io::DatasetFormat> formats{
       {"auto", io::DatasetFormat::Auto}, {"frames", io::DatasetFormat::Frames}, {"tum", io::DatasetFormat::Tum}};
   cmd->add_option("--format", o->format, "auto, frames or tum")

@@ -3,7 +3,8 @@
 # links this library; this one needs no engine and no I/O.
 add_library(slamm_discovery STATIC
   # Shared by every method: input checks, the method registry, candidates (support plane,
-  # object size, contours, 3D shape), the paper's evaluation and LIBSVX's, overlays.
+  # object size, contours, 3D shape), the paper's evaluation and LIBSVX's, overlays and the
+  # precision/recall plot.
   video_segmentation.cpp
   segment_video.cpp
   support_plane.cpp
@@ -11,6 +12,7 @@ add_library(slamm_discovery STATIC
   pixel_pr.cpp
   supervoxel_metrics.cpp
   overlay.cpp
+  pr_plot.cpp
   # Felzenszwalb-Huttenlocher per frame (OpenCV ximgproc).
   fh_segmentation.cpp
   # D: spatio-temporal spectral superpixels and their merge.

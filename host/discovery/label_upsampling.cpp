@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -67,16 +68,18 @@ LabelVideo upsample_labels(const DiscoveryVideo& video, const WorkingVideo& work
     cv::Mat1i full(frame.bgr.rows, frame.bgr.cols);
     for (int y = 0; y < full.rows; ++y) {
       const double fy = std::clamp((y + 0.5) / f - 0.5, 0.0, work.height - 1.0);
-      const int y0 = static_cast<int>(fy), y1 = std::min(y0 + 1, work.height - 1);
+      const int yc = std::clamp(static_cast<int>(std::lround(fy)), 0, work.height - 1);
+      const int ylo = std::max(yc - params.reach, 0), yhi = std::min(yc + params.reach, work.height - 1);
       for (int x = 0; x < full.cols; ++x) {
         const double fx = std::clamp((x + 0.5) / f - 0.5, 0.0, work.width - 1.0);
-        const int x0 = static_cast<int>(fx), x1 = std::min(x0 + 1, work.width - 1);
+        const int xc = std::clamp(static_cast<int>(std::lround(fx)), 0, work.width - 1);
+        const int xlo = std::max(xc - params.reach, 0), xhi = std::min(xc + params.reach, work.width - 1);
         const cv::Vec3f c = lab(y, x);
         const float d = frame.depth(y, x);
         float best_cost = std::numeric_limits<float>::max();
-        int best = low[t](y0, x0);
-        for (const int yy : {y0, y1})
-          for (const int xx : {x0, x1}) {
+        int best = low[t](yc, xc);
+        for (int yy = ylo; yy <= yhi; ++yy)
+          for (int xx = xlo; xx <= xhi; ++xx) {
             const int l = low[t](yy, xx);
             const auto li = static_cast<std::size_t>(l);
             const cv::Vec3f dc = c - means.lab[li];
@@ -91,6 +94,20 @@ LabelVideo upsample_labels(const DiscoveryVideo& video, const WorkingVideo& work
         full(y, x) = best;
       }
     }
+    // Every label of the working frame stays in the full frame: one that lost all its pixels
+    // (a piece of mixed pixels along an edge, each closer to a neighbour's colour) keeps the
+    // full-resolution pixel at the centre of each of its working pixels. Segment counts and
+    // hierarchies (GBH) stay what they were at the working resolution.
+    std::vector<char> present(static_cast<std::size_t>(count), 0);
+    for (auto it = full.begin(); it != full.end(); ++it) present[static_cast<std::size_t>(*it)] = 1;
+    for (int yy = 0; yy < work.height; ++yy)
+      for (int xx = 0; xx < work.width; ++xx) {
+        const int l = low[t](yy, xx);
+        if (present[static_cast<std::size_t>(l)] != 0) continue;
+        const int y = std::min(yy * work.factor + work.factor / 2, full.rows - 1);
+        const int x = std::min(xx * work.factor + work.factor / 2, full.cols - 1);
+        full(y, x) = l;
+      }
     out.push_back(full);
   }
   return out;

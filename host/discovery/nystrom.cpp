@@ -22,6 +22,25 @@ struct Eigenpairs {
   Eigen::MatrixXd vectors;
 };
 
+// Top k eigenpairs of the sparse symmetric a (upper triangle) by Lanczos in precision Scalar.
+template <typename Scalar>
+void lanczos(const Eigen::SparseMatrix<Scalar, Eigen::RowMajor>& a, int k, double tolerance, Eigenpairs& out) {
+  using Product = Spectra::SparseSymMatProd<Scalar, Eigen::Upper, Eigen::RowMajor>;
+  const Eigen::Index m = a.rows();
+  Product op(a);
+  // A Krylov space of 3k (at least 20 more): the top of a local graph's spectrum is crowded
+  // near 1, and a wider space needs far fewer restarts than Spectra's default of 2k.
+  const Eigen::Index ncv = std::min<Eigen::Index>(m, std::max<Eigen::Index>(3 * k, k + 20));
+  Spectra::SymEigsSolver<Product> solver(op, k, ncv);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestAlge, 1000, static_cast<Scalar>(tolerance), Spectra::SortRule::LargestAlge);
+  if (solver.info() != Spectra::CompInfo::Successful)
+    throw std::runtime_error("Nystrom: Lanczos did not converge for " + std::to_string(k) + " eigenvectors of a " +
+                             std::to_string(m) + "-node sample");
+  out.values = solver.eigenvalues().template cast<double>();
+  out.vectors = solver.eigenvectors().template cast<double>();
+}
+
 // Top k eigenpairs of the symmetric block A: dense for small blocks (exact and robust), Lanczos
 // otherwise (A is as sparse as the graph: a handful of entries per row).
 Eigenpairs top_eigenpairs(const SparseMatrix& a, int k, const NystromParams& params) {
@@ -37,18 +56,13 @@ Eigenpairs top_eigenpairs(const SparseMatrix& a, int k, const NystromParams& par
     out.vectors = solver.eigenvectors().rightCols(kk).rowwise().reverse();
     return out;
   }
-  Spectra::SparseSymMatProd<double, Eigen::Upper, Eigen::RowMajor> op(a);
-  // A Krylov space of 3k (at least 20 more): the top of a local graph's spectrum is crowded
-  // near 1, and a wider space needs far fewer restarts than Spectra's default of 2k.
-  const Eigen::Index ncv = std::min<Eigen::Index>(m, std::max<Eigen::Index>(3 * k, k + 20));
-  Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double, Eigen::Upper, Eigen::RowMajor>> solver(op, k, ncv);
-  solver.init();
-  solver.compute(Spectra::SortRule::LargestAlge, 1000, params.tolerance, Spectra::SortRule::LargestAlge);
-  if (solver.info() != Spectra::CompInfo::Successful)
-    throw std::runtime_error("Nystrom: Lanczos did not converge for " + std::to_string(k) + " eigenvectors of a " +
-                             std::to_string(m) + "-node sample");
-  out.values = solver.eigenvalues();
-  out.vectors = solver.eigenvectors();
+  // Single precision when the tolerance asked for is well above float's rounding (D asks for
+  // 1e-2): the Lanczos vectors' full re-orthogonalisation, most of the time, runs twice as fast.
+  if (params.tolerance >= 1e-4) {
+    lanczos<float>(a.cast<float>(), k, params.tolerance, out);
+  } else {
+    lanczos<double>(a, k, params.tolerance, out);
+  }
   return out;
 }
 
@@ -65,15 +79,9 @@ SpectralEmbedding nystrom_eigenvectors(const AffinityGraph& graph, const Nystrom
   const int m = std::clamp(static_cast<int>(std::lround(params.sample_ratio * n)), std::min(n, params.eigenvectors + 1), n);
   const int k = params.eigenvectors;
 
-  // Exact degrees (W's row sums, self-affinity included).
-  std::vector<double> degree(at(n), graph.self_affinity);
-  for (const AffinityEdge& e : graph.edges) {
+  for (const AffinityEdge& e : graph.edges)
     if (e.a == e.b || e.a < 0 || e.b < 0 || e.a >= n || e.b >= n)
       throw std::invalid_argument("Nystrom: edge with a bad node id");
-    degree[at(e.a)] += e.w;
-    degree[at(e.b)] += e.w;
-  }
-  for (double& d : degree) d = 1.0 / std::sqrt(std::max(d, 1e-300));  // D^-1/2
 
   // A uniform sample: the first m of a seeded permutation. slot[i] = index within S or R.
   std::vector<int> order(at(n));
@@ -86,6 +94,26 @@ SpectralEmbedding nystrom_eigenvectors(const AffinityGraph& graph, const Nystrom
     slot[at(order[at(i)])] = i < m ? i : i - m;
     sampled[at(order[at(i)])] = i < m ? 1 : 0;
   }
+
+  // Degrees estimated from the sampled columns [A; B^T]: d_i = sum over j in S of W_ij (W_ii
+  // for a sampled i), exact with a full sample. Normalising by W's exact degrees instead
+  // leaves A's row sums at the share of each node's affinity that happens to fall on sampled
+  // neighbours - a random quantity whose local fluctuations (a clump of nodes with many sampled
+  // neighbours) are far larger than the gaps between the eigenvalues at the top of a local
+  // graph's spectrum. A's top eigenvectors then sit on such random clumps, not on the image's
+  // regions: on the simulator's table-top, 30 % samples gave superpixels that were scattered
+  // speckle (pixel recall 0.63) where the full graph gave clean regions. With these degrees A is
+  // the normalised affinity of the sampled subgraph, whose top eigenvalue is 1 on every
+  // component, and each unsampled node's row of B^T averages its sampled neighbours.
+  std::vector<double> degree(at(n), 0.0);
+  for (int i = 0; i < m; ++i) degree[at(order[at(i)])] = graph.self_affinity;
+  for (const AffinityEdge& e : graph.edges) {
+    if (sampled[at(e.b)] != 0) degree[at(e.a)] += e.w;
+    if (sampled[at(e.a)] != 0) degree[at(e.b)] += e.w;
+  }
+  // D^-1/2; a node without any sampled neighbour gets a zero row (k-means puts it anywhere,
+  // the connected-pieces step of the caller joins it to a neighbour).
+  for (double& d : degree) d = d > 0 ? 1.0 / std::sqrt(d) : 0.0;
 
   // The normalised blocks: A (upper triangle only, as the Lanczos product reads it) and B.
   std::vector<Eigen::Triplet<double>> ta, tb;
@@ -135,7 +163,13 @@ SpectralEmbedding nystrom_eigenvectors(const AffinityGraph& graph, const Nystrom
   SpectralEmbedding out;
   out.values = sigma;
   out.vectors.resize(n, positive);
-  for (int i = 0; i < n; ++i) out.vectors.row(order[at(i)]) = v.row(i);
+  // Back to node order a column at a time (contiguous reads; row copies of a column-major
+  // matrix are strided).
+  for (Eigen::Index c = 0; c < positive; ++c) {
+    const double* from = v.col(c).data();
+    double* to = out.vectors.col(c).data();
+    for (int i = 0; i < n; ++i) to[order[at(i)]] = from[i];
+  }
   return out;
 }
 

@@ -34,14 +34,18 @@ struct SpectralEmbedding {
   Eigen::VectorXd values;   // k' eigenvalues of the approximated L, descending
 };
 
-// Samples m nodes S (the rest R), so that W = [A B; B^T C] with A = W_SS, B = W_SR. Unlike the
-// dense kernels of Fowlkes et al., the graph is sparse and given whole, so the degrees D are
-// exact rather than estimated through A^-1; A and B are normalised by them. The top k
-// eigenpairs U, Lambda of the normalised A give the Nystrom approximation
-// L ~ G G^T with G = [U Lambda^1/2; B^T U Lambda^-1/2] (L's columns through the sample); Fowlkes'
-// one-shot step orthogonalises it: G^T G = Q Sigma Q^T, V = G Q Sigma^-1/2 are orthonormal
-// eigenvectors of G G^T with eigenvalues Sigma. Eigenpairs of A with Lambda <= 1e-9 are dropped
-// (k' <= k). With sample_ratio = 1 the result is L's exact top k.
+// Samples m nodes S (the rest R), so that W = [A B; B^T C] with A = W_SS, B = W_SR. The degrees
+// D are estimated from the sampled columns [A; B^T] alone (each node's affinity to the sample),
+// as Fowlkes et al. estimate them from the known columns; A and B are normalised by them. So A
+// is the normalised affinity of the sampled subgraph (rows of exact degrees would sum to the
+// random share of sampled neighbours, and a local graph's top eigenvectors would go to the
+// random clumps of the sample; nystrom.cpp). The top k eigenpairs U, Lambda of the normalised A
+// give the Nystrom approximation L ~ G G^T with G = [U Lambda^1/2; B^T U Lambda^-1/2] (L's
+// columns through the sample); Fowlkes' one-shot step orthogonalises it: G^T G = Q Sigma Q^T,
+// V = G Q Sigma^-1/2 are orthonormal eigenvectors of G G^T with eigenvalues Sigma. Eigenpairs of
+// A with Lambda <= 1e-9 are dropped (k' <= k). A node with no sampled neighbour has a zero row.
+// With sample_ratio = 1 the result is L's exact top k. Lanczos runs in single precision when
+// tolerance >= 1e-4.
 // Throws std::invalid_argument for bad parameters and std::runtime_error when Lanczos fails.
 SpectralEmbedding nystrom_eigenvectors(const AffinityGraph& graph, const NystromParams& params);
 

@@ -38,4 +38,29 @@ struct VideoPr {
 FramePr frame_pr(const cv::Mat1i& discovered, const cv::Mat_<std::uint16_t>& truth);
 VideoPr video_pr(const LabelVideo& discovered, const MaskVideo& truth);
 
+// Per scene item (object or decal) over the video: how much of it the candidates found, by the
+// same matching as frame_pr (per frame, each segment counts for the item it overlaps most).
+struct ItemCoverage {
+  std::uint16_t id = 0;
+  std::size_t truth = 0;    // its pixels over all frames
+  std::size_t matched = 0;  // of those, in segments matched to it
+  double recall = 0;        // matched / truth
+};
+// Items in increasing id order, every item that shows in some frame.
+std::vector<ItemCoverage> item_coverage(const LabelVideo& discovered, const MaskVideo& truth);
+
+// Per discovered segment (label >= 0) over the video: what it lies on. background = mask id 0
+// (the table, the floor, everything that is no scene item); robot pixels are left out.
+struct SegmentPurity {
+  int label = 0;
+  std::size_t pixels = 0, background = 0;
+  std::uint16_t item = 0;        // the scene item it overlaps most over the video (0: none)
+  std::size_t item_pixels = 0;   // its pixels on that item
+  double background_fraction() const {
+    return pixels > 0 ? static_cast<double>(background) / static_cast<double>(pixels) : 0.0;
+  }
+};
+// Segments in increasing label order; a segment on robot pixels only is left out.
+std::vector<SegmentPurity> segment_purity(const LabelVideo& discovered, const MaskVideo& truth);
+
 }  // namespace slamm::discovery

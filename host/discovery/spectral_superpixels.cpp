@@ -32,7 +32,7 @@ class Stopwatch {
 void check_params(const SpectralParams& p) {
   if (p.downsample < 1 || p.spatial_radius < 1 || p.temporal_radius < 0 || !(p.sigma_colour > 0) ||
       !(p.sigma_position > 0) || !(p.sigma_depth > 0) || !(p.eigen_tolerance > 0) || p.eigenvectors < 1 || p.superpixels < 1 ||
-      p.min_superpixel_size < 0 || p.kmeans_iterations < 0)
+      p.min_superpixel_size < 0 || p.kmeans_iterations < 0 || !(p.min_link_affinity >= 0 && p.min_link_affinity <= 1))
     throw std::invalid_argument("spectral superpixels: parameters out of range");
 }
 
@@ -65,14 +65,18 @@ AffinityGraph affinities(const WorkingVideo& w, const std::vector<NodePair>& pai
 }
 
 // k-means clusters are not connected in general (two far apart patches of one colour may share
-// an embedding cluster): split them into connected pieces along the graph's edges, then join
-// pieces below the minimum size to the neighbour they have the strongest affinity with.
+// an embedding cluster): split them into connected pieces along the graph's edges of at least
+// min_link affinity, then join pieces below the minimum size to the neighbour they have the
+// strongest affinity with. The threshold matters along slanted edges: there the downsampled
+// pixels mix the two sides in proportions that change a little from one pixel to the next, a
+// chain of similar neighbours from one side to the other (white sheet to brown table) that
+// keeps the embedding smooth across the edge, and a cluster that straddles it stays connected.
 std::vector<int> connected_superpixels(const AffinityGraph& g, const std::vector<int>& cluster, int min_size,
-                                       int* count) {
+                                       double min_link, int* count) {
   UnionFind sets(g.nodes);
   auto at = [](int i) { return static_cast<std::size_t>(i); };
   for (const AffinityEdge& e : g.edges)
-    if (cluster[at(e.a)] == cluster[at(e.b)]) sets.unite(e.a, e.b);
+    if (cluster[at(e.a)] == cluster[at(e.b)] && e.w >= min_link) sets.unite(e.a, e.b);
   if (min_size > 0) {
     // Only edges touching a small piece can join anything; pieces only grow, so one pass over
     // them by decreasing affinity suffices.
@@ -127,7 +131,7 @@ LabelVideo spectral_superpixels(const DiscoveryVideo& video, const SpectralParam
   time.kmeans = clock.lap();
 
   int count = 0;
-  const std::vector<int> ids = connected_superpixels(graph, cluster, params.min_superpixel_size, &count);
+  const std::vector<int> ids = connected_superpixels(graph, cluster, params.min_superpixel_size, params.min_link_affinity, &count);
   LabelVideo low;
   for (int t = 0; t < work.frames; ++t) {
     cv::Mat1i m(work.height, work.width);
@@ -135,7 +139,7 @@ LabelVideo spectral_superpixels(const DiscoveryVideo& video, const SpectralParam
       for (int x = 0; x < work.width; ++x) m(y, x) = ids[static_cast<std::size_t>(work.node(x, y, t))];
     low.push_back(m);
   }
-  LabelVideo full = upsample_labels(video, work, low);
+  LabelVideo full = upsample_labels(video, work, low);  // keeps every id: still compact
   time.labelling = clock.lap();
   return full;
 }

@@ -21,13 +21,19 @@ struct SpectralParams {
   double sigma_colour = 10.0;   // Lab units; across object edges |dLab| is typically 20-60
   double sigma_position = 2.0;  // working pixels
   double sigma_depth = 0.03;    // fraction of the depth z
-  int eigenvectors = 40;        // k of the Nystrom approximation
+  int eigenvectors = 30;        // k of the Nystrom approximation: on the simulator's table-top
+                                // 20 already separate every item; 30 leave room for more
   double sample_ratio = 0.3;    // of the nodes sampled for it
-  double eigen_tolerance = 1e-3;// Lanczos residual relative to the eigenvalue: k-means needs the
-                                // embedding's clusters, not eigenvectors to many digits
+  double eigen_tolerance = 1e-2;// Lanczos residual relative to the eigenvalue: k-means needs the
+                                // embedding's clusters, not eigenvectors to many digits (and at
+                                // this tolerance Lanczos runs in single precision, nystrom.h)
   int superpixels = 200;        // k-means clusters over the whole video (before splitting into
                                 // connected pieces)
   int min_superpixel_size = 24; // working voxels; smaller pieces join their most similar neighbour
+  // A k-means cluster is split into pieces connected by edges of at least this affinity (about
+  // |dLab| <= 1.2 sigma_colour between adjacent pixels): weaker links, chains of mixed pixels
+  // along a slanted edge, made a sheet's corner and the table beside it one superpixel.
+  double min_link_affinity = 0.2;
   int kmeans_iterations = 20;
   std::uint32_t seed = 1;       // of the sample and of k-means: equal seeds give equal labels
 };

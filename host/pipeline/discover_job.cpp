@@ -11,6 +11,7 @@
 #include "host/discovery/candidates.h"
 #include "host/discovery/overlay.h"
 #include "host/discovery/pixel_pr.h"
+#include "host/discovery/pr_plot.h"
 #include "host/discovery/segment_video.h"
 #include "host/discovery/spectral_superpixels.h"
 #include "host/discovery/supervoxel_metrics.h"
@@ -36,10 +37,11 @@ std::vector<const discovery::SegmentationMethod*> chosen_methods(const std::stri
   return chosen;
 }
 
-// `count` frame indices spread evenly over [0, frames), first and last included.
+// `count` frame indices spread evenly over [0, frames), first and last included; every frame
+// when count < 0.
 std::vector<std::size_t> overlay_frames(std::size_t frames, int count) {
   std::vector<std::size_t> picks;
-  const auto n = std::min(frames, static_cast<std::size_t>(std::max(count, 0)));
+  const auto n = count < 0 ? frames : std::min(frames, static_cast<std::size_t>(count));
   for (std::size_t j = 0; j < n; ++j) picks.push_back(n == 1 ? 0 : j * (frames - 1) / (n - 1));
   return picks;
 }
@@ -53,7 +55,7 @@ void run_discover(const DiscoverOptions& o) {
   const auto plane = discovery::fit_support_plane(in.video);
   if (!plane) throw InputError(o.dataset, "no dominant support plane in the depth of the chosen frames");
   std::error_code ec;
-  std::filesystem::create_directories(o.out / "overlay", ec);
+  std::filesystem::create_directories(o.out / "segments", ec);
   if (ec) throw InputError(o.out, "cannot create the output folder");
 
   nlohmann::json candidates_out{{"dataset", o.dataset.string()},
@@ -69,6 +71,7 @@ void run_discover(const DiscoverOptions& o) {
   // The pr.json: per method the per-frame precision and recall, their means, and the
   // seconds spent (the spectral method's split into its stages).
   nlohmann::json pr_out{{"frames", in.frame_ids}, {"methods", nlohmann::json::object()}};
+  std::vector<discovery::PrCurve> curves;  // OUT/pr.png
   for (const discovery::SegmentationMethod* m : methods) {
     auto start = Clock::now();
     nlohmann::json seconds = nlohmann::json::object();
@@ -100,6 +103,14 @@ void run_discover(const DiscoverOptions& o) {
       const auto called = discovery::candidate_label_video(labels, candidates);
       const discovery::VideoPr pr = discovery::video_pr(called, *in.truth);
       metrics["pr"] = pr_json(pr);
+      metrics["items"] = items_json(discovery::item_coverage(called, *in.truth));
+      // Only the candidates' segments: what the method calls object.
+      metrics["candidate_purity"] = purity_json(discovery::segment_purity(called, *in.truth), candidates);
+      curves.push_back({m->name, discovery::method_colour(m->name), {}, {}});
+      for (const discovery::FramePr& f : pr.frames) {
+        curves.back().precision.push_back(f.precision);
+        curves.back().recall.push_back(f.recall);
+      }
       metrics["undersegmentation_error"] = discovery::undersegmentation_error(labels, *in.truth);
       const discovery::BoundaryRecall br = discovery::boundary_recall(labels, *in.truth);
       metrics["boundary_recall"] = br.spatiotemporal;
@@ -121,13 +132,18 @@ void run_discover(const DiscoverOptions& o) {
     }
     metrics_out["methods"][m->name] = std::move(metrics);
     for (const std::size_t t : overlay_frames(in.video.frames.size(), o.overlays))
-      io::write_image_atomic(o.out / "overlay" / fmt::format("{}_{}.png", m->name, in.frame_ids[t]),
+      io::write_image_atomic(o.out / "segments" / fmt::format("{}_{}.png", m->name, in.frame_ids[t]),
                              discovery::draw_overlay(in.video.frames[t].bgr, labels[t], candidates, t));
     fmt::print("{}\n", summary);
   }
   io::write_text_atomic(o.out / "candidates.json", candidates_out.dump(1) + "\n");
   io::write_text_atomic(o.out / "metrics.json", metrics_out.dump(2) + "\n");
-  if (in.truth) io::write_text_atomic(o.out / "pr.json", pr_out.dump(2) + "\n");
+  if (in.truth) {
+    io::write_text_atomic(o.out / "pr.json", pr_out.dump(2) + "\n");
+    io::write_image_atomic(o.out / "pr.png",
+                           discovery::draw_pr_plot(curves, in.frame_ids,
+                                                   "Pixel precision and recall of object pixels per frame"));
+  }
   fmt::print("wrote {}\n", o.out.string());
 }
 

@@ -3,8 +3,11 @@
 //   OUT/candidates.json  per method: the candidates C' (contours per frame, centroid, extents)
 //   OUT/metrics.json     per method: timings, counts and - where the data set has ground-truth
 //                        masks - per-frame and mean pixel precision/recall (paper section VI-A),
-//                        3D undersegmentation error and boundary recall (LIBSVX)
-//   OUT/overlay/<method>_<frame id>.png  segments and candidate contours on a few frames
+//                        per scene item its recall, per candidate what it lies on (background =
+//                        table and floor), 3D undersegmentation error and boundary recall (LIBSVX)
+//   OUT/pr.json          (with masks) per method the per-frame precision/recall, their means and
+//                        the seconds per stage; OUT/pr.png the same as the paper's Fig. 10
+//   OUT/segments/<method>_<frame id>.png  segments and candidate contours on a few frames
 #pragma once
 
 #include <filesystem>
@@ -21,7 +24,7 @@ struct DiscoverOptions {
   std::filesystem::path out;
   std::string method = "all";  // a name of discovery::segmentation_methods(), or all
   FrameRange frames;
-  int overlays = 4;  // frames with an overlay per method, spread evenly over the video
+  int overlays = -1;  // frames with a segments picture per method, spread evenly; -1: every frame
   io::DatasetFormat format = io::DatasetFormat::Auto;
   std::optional<double> depth_scale;
 };

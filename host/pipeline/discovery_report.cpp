@@ -1,5 +1,7 @@
 #include "host/pipeline/discovery_report.h"
 
+#include <algorithm>
+
 namespace slamm {
 namespace {
 
@@ -47,6 +49,31 @@ nlohmann::json pr_json(const discovery::VideoPr& pr) {
   j["precision_mean"] = pr.precision_mean;
   j["recall_mean"] = pr.recall_mean;
   j["f1_mean"] = pr.f1_mean;
+  return j;
+}
+
+nlohmann::json items_json(const std::vector<discovery::ItemCoverage>& items) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const discovery::ItemCoverage& c : items)
+    j.push_back({{"id", c.id}, {"truth_px", c.truth}, {"matched_px", c.matched}, {"recall", c.recall}});
+  return j;
+}
+
+nlohmann::json purity_json(const std::vector<discovery::SegmentPurity>& segments,
+                           const std::vector<discovery::Candidate>& candidates) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const discovery::Candidate& c : candidates) {
+    const auto s = std::find_if(segments.begin(), segments.end(),
+                                [&](const discovery::SegmentPurity& p) { return p.label == c.label; });
+    const discovery::SegmentPurity p = s != segments.end() ? *s : discovery::SegmentPurity{c.label};
+    j.push_back({{"candidate", c.id},
+                 {"label", c.label},
+                 {"pixels", p.pixels},
+                 {"background_px", p.background},
+                 {"background_fraction", p.background_fraction()},
+                 {"item", p.item},
+                 {"item_px", p.item_pixels}});
+  }
   return j;
 }
 

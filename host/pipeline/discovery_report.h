@@ -23,4 +23,12 @@ nlohmann::json plane_json(const discovery::SupportPlane& plane);
 //  recall_mean, f1_mean}
 nlohmann::json pr_json(const discovery::VideoPr& pr);
 
+// [{id, truth_px, matched_px, recall}, ...] per scene item.
+nlohmann::json items_json(const std::vector<discovery::ItemCoverage>& items);
+
+// [{candidate, label, pixels, background_px, background_fraction, item, item_px}, ...] per
+// candidate (its segment's pixels over the video; item 0: on no scene item).
+nlohmann::json purity_json(const std::vector<discovery::SegmentPurity>& segments,
+                           const std::vector<discovery::Candidate>& candidates);
+
 }  // namespace slamm

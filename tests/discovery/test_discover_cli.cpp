@@ -1,5 +1,6 @@
 // `slamm discover` end to end on a short simulated explore: Felzenszwalb-Huttenlocher writes
-// candidates, metrics against the simulator's masks and overlays; bad inputs are one-line errors.
+// candidates, metrics against the simulator's masks, segment pictures and the precision/recall
+// plot; bad inputs are one-line errors.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -31,7 +32,14 @@ class DiscoverCli : public ::testing::Test {
     ASSERT_EQ(r.status, 0) << r.out << r.err;
   }
   static void TearDownTestSuite() { data_.reset(); }
-  static std::string dataset() { return "'" + data_->path().string() + "'"; }
+  // Built by appends: GCC 12 at -O3 reports a false -Wrestrict for "'" + std::string&& (CI
+  // builds -Werror).
+  static std::string dataset() {
+    std::string quoted = "'";
+    quoted += data_->path().string();
+    quoted += "'";
+    return quoted;
+  }
 
   static inline std::unique_ptr<test::TempDir> data_;
 };
@@ -90,8 +98,12 @@ TEST_F(DiscoverCli, FhWritesCandidatesMetricsAndOverlays) {
   EXPECT_GT(fh_pr["seconds"]["segment"].get<double>(), 0.0);
   EXPECT_GT(fh_pr["seconds"]["total"].get<double>(), 0.0);
 
+  const cv::Mat plot = cv::imread((out.path() / "pr.png").string());
+  ASSERT_FALSE(plot.empty()) << "pr.png";
+  EXPECT_GT(plot.cols, 400);
+  EXPECT_FALSE(std::filesystem::exists(out.path() / "segments" / "fh_000001.png")) << "--overlays 2: two frames";
   for (const char* name : {"fh_000000.png", "fh_000003.png"}) {
-    const cv::Mat overlay = cv::imread((out.path() / "overlay" / name).string());
+    const cv::Mat overlay = cv::imread((out.path() / "segments" / name).string());
     ASSERT_FALSE(overlay.empty()) << name;
     EXPECT_EQ(overlay.cols, 640);
     EXPECT_EQ(overlay.rows, 480);

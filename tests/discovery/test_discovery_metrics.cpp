@@ -1,9 +1,16 @@
 // The evaluation of discovery on hand-made masks: the paper's pixel precision/recall (section
-// VI-A) and LIBSVX's 3D undersegmentation error and boundary recall (Xu & Corso 2012).
+// VI-A), per-item coverage and per-segment purity, LIBSVX's 3D undersegmentation error and
+// boundary recall (Xu & Corso 2012), and the precision/recall plot (the paper's Fig. 10).
 #include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
 
 #include "host/discovery/ground_truth.h"
 #include "host/discovery/pixel_pr.h"
+#include "host/discovery/pr_plot.h"
 #include "host/discovery/supervoxel_metrics.h"
 #include "host/sim/render_world.h"
 
@@ -91,6 +98,58 @@ TEST(PixelPr, VideoMeansArePerFrameMeans) {
   EXPECT_DOUBLE_EQ(v.precision_mean, (16.0 / 21.0 + 1.0) / 2);
   EXPECT_DOUBLE_EQ(v.recall_mean, 0.4);
   EXPECT_THROW(video_pr({discovered_10x10()}, {}), std::invalid_argument);
+}
+
+TEST(ItemCoverage, PerItemRecallByTheSameMatchingAsThePixelPr) {
+  // Frame 0 as above; frame 1 finds nothing.
+  const std::vector<ItemCoverage> items =
+      item_coverage({discovered_10x10(), cv::Mat1i(10, 10, -1)}, {truth_10x10(), truth_10x10()});
+  ASSERT_EQ(items.size(), 2u) << "objects 1 and 2; the robot is no item";
+  EXPECT_EQ(items[0].id, 1);
+  EXPECT_EQ(items[0].truth, 32u);
+  EXPECT_EQ(items[0].matched, 12u) << "segment 10's 2 px on object 1 count for object 2's segment";
+  EXPECT_DOUBLE_EQ(items[0].recall, 12.0 / 32.0);
+  EXPECT_EQ(items[1].id, 2);
+  EXPECT_EQ(items[1].matched, 4u);
+  EXPECT_DOUBLE_EQ(items[1].recall, 0.5);
+  EXPECT_THROW(item_coverage({discovered_10x10()}, {}), std::invalid_argument);
+}
+
+TEST(SegmentPurity, BackgroundShareAndMainItemOfEachSegment) {
+  const std::vector<SegmentPurity> s = segment_purity({discovered_10x10()}, {truth_10x10()});
+  ASSERT_EQ(s.size(), 2u) << "segment 9 lies on the robot only: left out";
+  EXPECT_EQ(s[0].label, 7);
+  EXPECT_EQ(s[0].pixels, 15u);
+  EXPECT_EQ(s[0].background, 3u);
+  EXPECT_EQ(s[0].item, 1);
+  EXPECT_EQ(s[0].item_pixels, 12u);
+  EXPECT_DOUBLE_EQ(s[0].background_fraction(), 0.2);
+  EXPECT_EQ(s[1].label, 10);
+  EXPECT_EQ(s[1].pixels, 6u);
+  EXPECT_EQ(s[1].item, 2);
+  EXPECT_EQ(s[1].item_pixels, 4u);
+  EXPECT_EQ(s[1].background, 0u);
+  EXPECT_THROW(segment_purity({discovered_10x10()}, {Mask(5, 5, std::uint16_t{0})}), std::invalid_argument);
+}
+
+TEST(PrPlot, DrawsBothPanelsWithEveryCurve) {
+  const std::vector<std::string> frames{"000000", "000001", "000002"};
+  const std::vector<PrCurve> curves{{"spectral", method_colour("spectral"), {1.0, 0.9, 0.8}, {0.5, 0.6, 0.7}},
+                                    {"fh", method_colour("fh"), {0.2, 0.3, 0.4}, {0.9, 0.9, 0.9}}};
+  const cv::Mat3b img = draw_pr_plot(curves, frames, "title");
+  ASSERT_GT(img.rows, img.cols / 2);
+  // Each curve's colour shows in the top (precision) and the bottom (recall) half.
+  for (const PrCurve& c : curves) {
+    const cv::Vec3b colour(static_cast<std::uint8_t>(c.colour[0]), static_cast<std::uint8_t>(c.colour[1]),
+                           static_cast<std::uint8_t>(c.colour[2]));
+    for (const cv::Rect half : {cv::Rect(0, 0, img.cols, img.rows / 2), cv::Rect(0, img.rows / 2, img.cols, img.rows / 2)}) {
+      cv::Mat1b same;
+      cv::inRange(img(half), colour, colour, same);
+      EXPECT_GT(cv::countNonZero(same), 100) << c.name;
+    }
+  }
+  EXPECT_THROW(draw_pr_plot({}, frames, "t"), std::invalid_argument);
+  EXPECT_THROW(draw_pr_plot({{"short", method_colour("gbh"), {1.0}, {1.0}}}, frames, "t"), std::invalid_argument);
 }
 
 // Two ground-truth halves of a 4x4 frame (cols 0-1, cols 2-3) and four supervoxels, one of them
