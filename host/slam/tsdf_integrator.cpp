@@ -19,13 +19,13 @@ std::uint64_t tile_count(const Intrinsics& k) {
 
 TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
     : intrinsics_(intrinsics),
-      tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
+      tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
                            sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       occupancy_(context, {&shaders::fusion_brick_occupancy, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
-      tile_buffer_(context, tile_count(intrinsics) * 8, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
+      tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
                             const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask,
@@ -36,7 +36,7 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   s.time("integrate_cull", [&] {
     const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
     const auto tiles_y = static_cast<std::uint32_t>((intrinsics_.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
-    s.dispatch_2d(tiles_, {depth, tile_buffer_}, push, tiles_x, tiles_y);
+    s.dispatch_2d(tiles_, {depth, normal, tile_buffer_}, push, tiles_x, tiles_y);
     s.fill(list, 0u, 0, 16);
     s.barrier();
     s.dispatch(cull_, {tile_buffer_, list}, push, engine::groups_for_count(volume.bricks(), 64));

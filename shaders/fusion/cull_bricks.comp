@@ -2,13 +2,15 @@
 // Brick culling for fusion: one invocation per 8^3 brick. A brick is kept when it may hold a
 // voxel that the frame updates - inside the view frustum and not entirely behind the
 // truncation band of the depth it projects onto (free space in front is updated, so it is
-// kept; behind it the band reaches mu / SLAMM_MIN_SDF_COS along the ray). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids.
+// kept; behind it the band reaches mu / max(|n . ray|, SLAMM_MIN_SDF_COS) along the ray, with
+// the smallest |n . ray| of the tiles it covers, less the change of the ray across half a
+// pixel: a voxel takes its normal from its nearest pixel and its depth from up to four). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_index.glsl"
 #include "tsdf_voxel.glsl"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
-layout(std430, binding = 0) readonly buffer Tiles { vec2 tiles[]; };
+layout(std430, binding = 0) readonly buffer Tiles { vec4 tiles[]; };
 layout(std430, binding = 1) buffer List { uint list[]; };
 
 // A brick covering more tiles than this is kept without looking at them (it is near the camera).
@@ -46,13 +48,20 @@ bool keep(uvec3 brick) {
   const uvec2 tile_lo = uvec2(lo) / SLAMM_DEPTH_TILE, tile_hi = uvec2(hi) / SLAMM_DEPTH_TILE;
   const uvec2 tile_count = (p.image_size + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE;
   if ((tile_hi.x - tile_lo.x + 1) * (tile_hi.y - tile_lo.y + 1) > kMaxTiles) return true;
+  // The farthest depth and the most grazing normal over the tiles, taken apart: one voxel's
+  // depth and normal may come from pixels in different tiles.
+  float far = 0.0, along = 1.0;
   for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
     for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
-      const vec2 range = tiles[ty * tile_count.x + tx];
-      if (range.y > 0.0 && z_min <= range.y + band) return true;
+      const vec4 t = tiles[ty * tile_count.x + tx];
+      if (t.y > 0.0) {
+        far = max(far, t.y);
+        along = min(along, t.z);
+      }
     }
   }
-  return false;
+  const float margin = 1.0 / p.intrinsics.x + 1.0 / p.intrinsics.y;
+  return far > 0.0 && z_min <= far + p.truncation / max(along - margin, SLAMM_MIN_SDF_COS);
 }
 
 void main() {

@@ -1,13 +1,17 @@
 #version 460
 // Summarises a metric depth image for brick culling: per 16x16 tile, the nearest and the
-// farthest valid depth ((0, 0) when the tile has none).
+// farthest valid depth and the smallest |n . ray| of its valid pixels, the factor F turns a
+// depth difference into a signed distance with (see integrate.comp): the band behind a surface
+// that fusion updates is mu / that factor deep, 1-2 mu on surfaces facing the camera and 5 mu
+// only where they are seen at a grazing angle. (0, 0, 1) when the tile has no valid depth.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_push.h"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
 layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
-layout(std430, binding = 1) writeonly buffer Tiles { vec2 tiles[]; };
+layout(std430, binding = 1) readonly buffer Normal { vec4 normal[]; };
+layout(std430, binding = 2) writeonly buffer Tiles { vec4 tiles[]; };
 
 void main() {
   const uvec2 tile = gl_GlobalInvocationID.xy;
@@ -15,15 +19,19 @@ void main() {
   if (tile.x >= count.x || tile.y >= count.y) return;
   const uvec2 lo = tile * SLAMM_DEPTH_TILE;
   const uvec2 hi = min(lo + SLAMM_DEPTH_TILE, p.image_size);
-  float near = 1e30, far = 0.0;
+  float near = 1e30, far = 0.0, along = 1.0;
   for (uint y = lo.y; y < hi.y; ++y) {
     for (uint x = lo.x; x < hi.x; ++x) {
-      const float d = depth[y * p.image_size.x + x];
+      const uint i = y * p.image_size.x + x;
+      const float d = depth[i];
       if (d > 0.0) {
         near = min(near, d);
         far = max(far, d);
+        const vec4 n = normal[i];
+        const vec3 ray = vec3((float(x) - p.intrinsics.z) / p.intrinsics.x, (float(y) - p.intrinsics.w) / p.intrinsics.y, 1.0);
+        if (n.w > 0.0) along = min(along, abs(dot(n.xyz, ray)));
       }
     }
   }
-  tiles[tile.y * count.x + tile.x] = far > 0.0 ? vec2(near, far) : vec2(0.0);
+  tiles[tile.y * count.x + tile.x] = far > 0.0 ? vec4(near, far, along, 0.0) : vec4(0.0, 0.0, 1.0, 0.0);
 }
