@@ -183,9 +183,21 @@ RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& wor
         if (cell.x >= 0 && cell.y >= 0 && cell.z >= 0 && cell.x < grid.n && cell.y < grid.n && cell.z < grid.n) {
           const glm::ivec3 brick = cell / 8;
           const int bricks = grid.n / 8;
-          if (flags[static_cast<std::size_t>((brick.z * bricks + brick.y) * bricks + brick.x)] == 0u) {
-            const glm::vec3 corner(brick * 8);
-            const glm::vec3 ta = (corner - origin) / dir, tb = (corner + 8.0f - origin) / dir;
+          const int regions = (bricks + SLAMM_REGION_BRICKS - 1) / SLAMM_REGION_BRICKS;
+          const glm::ivec3 region = brick / SLAMM_REGION_BRICKS;
+          const std::size_t region_flag = static_cast<std::size_t>(bricks * bricks * bricks) +
+                                          static_cast<std::size_t>((region.z * regions + region.y) * regions + region.x);
+          float box = 0.0f;
+          glm::vec3 corner(0.0f);
+          if (flags[region_flag] == 0u) {
+            box = static_cast<float>(SLAMM_REGION_BRICKS * 8);
+            corner = glm::vec3(region) * box;
+          } else if (flags[static_cast<std::size_t>((brick.z * bricks + brick.y) * bricks + brick.x)] == 0u) {
+            box = 8.0f;
+            corner = glm::vec3(brick) * box;
+          }
+          if (box > 0.0f) {
+            const glm::vec3 ta = (corner - origin) / dir, tb = (corner + box - origin) / dir;
             const glm::vec3 far_side = glm::max(ta, tb);
             const float exit_t = std::min(std::min(far_side.x, far_side.y), far_side.z);
             t_prev = std::max(exit_t, t);

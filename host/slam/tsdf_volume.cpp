@@ -64,7 +64,7 @@ TsdfVolume::TsdfVolume(engine::Context& context, const TsdfVolumeConfig& config)
       voxels_(make_voxels(context, config)),
       brick_list_(context, (static_cast<std::uint64_t>(bricks()) + 4) * 4, engine::MemoryIntent::DeviceLocal,
                   "tsdf brick list"),
-      brick_flags_(context, static_cast<std::uint64_t>(bricks()) * 4, engine::MemoryIntent::DeviceLocal,
+      brick_flags_(context, (static_cast<std::uint64_t>(bricks()) + regions()) * 4, engine::MemoryIntent::DeviceLocal,
                    "tsdf brick flags") {}
 
 void TsdfVolume::clear(engine::Stream& stream) const {
@@ -84,6 +84,19 @@ std::vector<std::uint32_t> brick_flags(const TsdfGrid& grid) {
                     static_cast<std::size_t>(b) +
                 static_cast<std::size_t>(x / 8)] = 1u;
         }
+      }
+    }
+  }
+  const int r = (b + SLAMM_REGION_BRICKS - 1) / SLAMM_REGION_BRICKS;
+  const std::size_t brick_count = flags.size();
+  flags.resize(brick_count + TsdfVolume::region_count(grid.n), 0u);
+  for (int z = 0; z < b; ++z) {
+    for (int y = 0; y < b; ++y) {
+      for (int x = 0; x < b; ++x) {
+        if (flags[(static_cast<std::size_t>(z) * static_cast<std::size_t>(b) + static_cast<std::size_t>(y)) *
+                      static_cast<std::size_t>(b) + static_cast<std::size_t>(x)] == 0u) continue;
+        const int rx = x / SLAMM_REGION_BRICKS, ry = y / SLAMM_REGION_BRICKS, rz = z / SLAMM_REGION_BRICKS;
+        flags[brick_count + static_cast<std::size_t>((rz * r + ry) * r + rx)] = 1u;
       }
     }
   }

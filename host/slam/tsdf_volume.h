@@ -11,6 +11,7 @@
 #include "engine/stream.h"
 #include "host/core/pose.h"
 #include "host/core/tsdf_grid.h"
+#include "tsdf_push.h"
 
 namespace slamm {
 
@@ -38,10 +39,19 @@ class TsdfVolume {
     const auto b = static_cast<std::uint32_t>(config_.resolution / 8);
     return b * b * b;
   }
+  // Regions of SLAMM_REGION_BRICKS^3 bricks (the last ones per side may be partial).
+  std::uint32_t regions() const noexcept { return region_count(config_.resolution); }
+  static std::uint32_t region_count(int resolution) noexcept {
+    const auto r = static_cast<std::uint32_t>((resolution / 8 + SLAMM_REGION_BRICKS - 1) / SLAMM_REGION_BRICKS);
+    return r * r * r;
+  }
   const engine::Buffer& voxels() const noexcept { return voxels_; }
   const engine::Buffer& brick_list() const noexcept { return brick_list_; }
   // One uint per brick: 1 when it holds a surface (an observed voxel with tsdf < 1). Fusion
-  // keeps it up to date for the bricks it touches; ray casting skips bricks at 0.
+  // keeps it up to date for the bricks it touches; ray casting skips bricks at 0. Then one uint
+  // per region (x fastest): 1 when one of its bricks has held a surface since the last clear
+  // or upload - conservative, as fusion sets region flags but never clears them (a surface
+  // rarely leaves; when one does, the region's empty bricks are still leapt one by one).
   const engine::Buffer& brick_flags() const noexcept { return brick_flags_; }
 
   // Every voxel back to "never observed".
@@ -62,7 +72,8 @@ class TsdfVolume {
 // Brick-major voxel index (mirrors voxel_index() in tsdf_voxel.glsl).
 std::size_t voxel_index(int x, int y, int z, int n);
 
-// Per brick (x fastest), whether it holds an observed voxel with tsdf < 1 (as the GPU keeps it).
+// Per brick (x fastest), whether it holds an observed voxel with tsdf < 1 (as the GPU keeps it),
+// followed by one flag per region: whether any of its bricks does.
 std::vector<std::uint32_t> brick_flags(const TsdfGrid& grid);
 
 }  // namespace slamm

@@ -1,6 +1,7 @@
 #version 460
 // After fusion, for every brick the frame touched (the culled list), whether it holds a
-// surface: any observed voxel with tsdf < 1. Ray casting leaps over bricks without one.
+// surface: any observed voxel with tsdf < 1, and then its region holds one too. Ray casting
+// leaps over bricks and regions without one.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_voxel.glsl"
@@ -22,5 +23,14 @@ void main() {
   const vec2 fw = unpackHalf2x16(voxel.x);
   if (fw.y > 0.0 && fw.x < 1.0) atomicOr(occupied, 1u);
   barrier();
-  if (gl_LocalInvocationIndex == 0) flags[id] = occupied;
+  if (gl_LocalInvocationIndex == 0) {
+    flags[id] = occupied;
+    if (occupied != 0u) {
+      // The region flag after the brick flags (TsdfVolume): set, never cleared here.
+      const uint bricks = p.n / SLAMM_BRICK;
+      const uint regions = (bricks + SLAMM_REGION_BRICKS - 1u) / SLAMM_REGION_BRICKS;
+      const uvec3 b = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks)) / SLAMM_REGION_BRICKS;
+      flags[bricks * bricks * bricks + (b.z * regions + b.y) * regions + b.x] = 1u;
+    }
+  }
 }

@@ -41,6 +41,9 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 // contiguous, so a brick's workgroup touches one 4 KiB block).
 #define SLAMM_BRICK 8
 #define SLAMM_BRICK_VOXELS 512
+// Bricks per side of a region: ray casting leaps over regions (32^3 voxels) with no surface
+// in one step. Region flags follow the brick flags in the same buffer (see TsdfVolume).
+#define SLAMM_REGION_BRICKS 4
 // Fusion measures the signed distance along the pixel's normal (eta scaled by |n . ray|), so
 // surfaces seen at grazing angles keep a full truncation band; the scale stops at this cosine,
 // so the band behind a surface reaches at most mu / SLAMM_MIN_SDF_COS along the ray.

@@ -5,8 +5,8 @@
 // observed voxels, refine it by linear interpolation, and shade. Outputs (camera frame of the
 // virtual camera): depth, vertex, normal (normalised central-difference gradient, facing the
 // camera), colour, intensity, and the Phong-shaded "virtual gray". Misses write zeros.
-// Bricks that hold no surface (brick flags, kept by fusion) are crossed in one leap: the ray
-// resumes where it leaves the brick, with the tsdf there taken as free space (+1).
+// Regions and bricks that hold no surface (flags kept by fusion) are crossed in one leap: the
+// ray resumes where it leaves the region or brick, with the tsdf there taken as free space (+1).
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_sample.glsl"
@@ -64,14 +64,26 @@ void main() {
   bool have_prev = false;
   float t_hit = -1.0;
   const uint bricks = p.n / SLAMM_BRICK;
+  const uint regions = (bricks + SLAMM_REGION_BRICKS - 1u) / SLAMM_REGION_BRICKS;
+  const uint region_flags = bricks * bricks * bricks;
   while (t < t_end) {
     const vec3 pos = origin + t * dir;
     const ivec3 cell = ivec3(floor(pos));
     if (kSkipEmptyBricks && all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)))) {
+      // An empty region (32^3 voxels), else an empty brick, is crossed in one leap.
       const uvec3 b = uvec3(cell) / SLAMM_BRICK;
-      if (flags[(b.z * bricks + b.y) * bricks + b.x] == 0u) {
-        const vec3 lo = vec3(b * SLAMM_BRICK);
-        const vec3 ta = (lo - origin) / dir, tb = (lo + float(SLAMM_BRICK) - origin) / dir;
+      const uvec3 r = b / SLAMM_REGION_BRICKS;
+      float box = 0.0;
+      vec3 lo;
+      if (flags[region_flags + (r.z * regions + r.y) * regions + r.x] == 0u) {
+        box = float(SLAMM_REGION_BRICKS * SLAMM_BRICK);
+        lo = vec3(r) * box;
+      } else if (flags[(b.z * bricks + b.y) * bricks + b.x] == 0u) {
+        box = float(SLAMM_BRICK);
+        lo = vec3(b) * box;
+      }
+      if (box > 0.0) {
+        const vec3 ta = (lo - origin) / dir, tb = (lo + box - origin) / dir;
         const vec3 far_side = max(ta, tb);
         const float exit_t = min(min(far_side.x, far_side.y), far_side.z);
         t_prev = max(exit_t, t);
