@@ -11,6 +11,11 @@ namespace slamm {
 
 struct IcpParams {
   std::array<int, 3> iterations{10, 5, 4};             // per level, fine (0) to coarse (2)
+  // A level has converged when a step moves less than this (metres, and radians): a tenth of
+  // the millimetre / 0.1 degree the estimate must reach at level 0; coarser levels only have to
+  // bring the estimate into the finer level's basin, and each iteration there costs a
+  // reduction whose result the next level refines anyway.
+  std::array<double, 3> converged_step{2e-5, 5e-5, 1e-4};
   std::array<float, 3> max_distance{0.05f, 0.07f, 0.1f};  // metres: ~10 cm at the coarse level
   float max_normal_angle_deg = 20.0f;
   float sigma_geometric = 0.01f;     // metres: scale of point-to-plane residuals

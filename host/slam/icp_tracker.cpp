@@ -81,9 +81,8 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
                     std::sqrt(system.error / std::max(1.0, system.inliers)), xi->head<3>().norm(),
                     xi->tail<3>().norm(), system.min_eigenvalue_per_inlier());
       last = system;
-      // Converged: the step is below 10 micrometres and 10 microradians (a tenth of the
-      // millimetre / 0.1 degree the estimate must reach; smaller steps only cost iterations).
-      if (xi->head<3>().norm() < 1e-5 && xi->tail<3>().norm() < 1e-5) break;
+      const double converged = params_.converged_step[l];
+      if (xi->head<3>().norm() < converged && xi->tail<3>().norm() < converged) break;
     }
   }
   const Intrinsics& k0 = live[0].intrinsics;
