@@ -35,6 +35,9 @@ using test::random_scene;
 constexpr int kW = 160, kH = 120;
 const Intrinsics kK{140.0f, 140.0f, 79.5f, 59.5f, kW, kH};
 
+// A 1.6 m volume that holds the floor and spheres in front of the camera (at the origin).
+const Pose kVolumePose(Eigen::Translation3d(-0.8, -0.9, 0.3));
+
 class RaycastGpu : public test::GpuTest {
  protected:
   std::mt19937 rng{test::fresh_seed()};
@@ -56,10 +59,21 @@ class RaycastGpu : public test::GpuTest {
               0u);
     return images;
   }
+  // A random scene's analytic TSDF (96^3 over 1.6 m) uploaded into a device volume.
+  TsdfGrid random_volume(std::optional<TsdfVolume>& volume) {
+    const TsdfGrid grid = analytic_grid(random_scene(rng), 96, 1.6, kVolumePose);
+    volume.emplace(context(), TsdfVolumeConfig{96, 1.6, kVolumePose, 4.0, 100.0f});
+    volume->upload(context(), grid);
+    return grid;
+  }
+  // A camera near the origin: about 5 cm and 3 degrees off in each axis.
+  Pose random_camera() {
+    std::normal_distribution<double> g(0.0, 1.0);
+    Vector6d twist;
+    for (int i = 0; i < 6; ++i) twist[i] = 0.05 * g(rng);
+    return exp_se3(twist);
+  }
 };
-
-// A 1.6 m volume that holds the floor and spheres in front of the camera (at the origin).
-const Pose kVolumePose(Eigen::Translation3d(-0.8, -0.9, 0.3));
 
 TEST_F(RaycastGpu, DepthMatchesTheAnalyticSceneWithinAVoxel) {
   const Scene scene = random_scene(rng);
@@ -97,16 +111,11 @@ TEST_F(RaycastGpu, DepthMatchesTheAnalyticSceneWithinAVoxel) {
 }
 
 TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
-  const Scene scene = random_scene(rng);
-  const TsdfGrid grid = analytic_grid(scene, 96, 1.6, kVolumePose);
-  TsdfVolume volume(context(), {96, 1.6, kVolumePose, 4.0, 100.0f});
-  volume.upload(context(), grid);
-  std::normal_distribution<double> g(0.0, 1.0);
+  std::optional<TsdfVolume> volume;
+  const TsdfGrid grid = random_volume(volume);
   for (int trial = 0; trial < 3; ++trial) {
-    Vector6d twist;
-    twist << 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng);
-    const Pose pose = exp_se3(twist);
-    const auto gpu = cast(volume, kK, pose);
+    const Pose pose = random_camera();
+    const auto gpu = cast(*volume, kK, pose);
     const auto cpu = reference::raycast(grid, kK, pose);
     const auto depth_tolerance = static_cast<float>(0.05 * grid.voxel_size);
     std::size_t bad = 0, hits = 0;
@@ -137,19 +146,13 @@ TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
 TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
   // E's reference: level 0 is the ray cast itself; levels 1 and 2 must be what the CPU
   // preprocess reference makes of that cast (block pyramid, vertex and normal maps).
-  const Scene scene = random_scene(rng);
-  const TsdfGrid grid = analytic_grid(scene, 96, 1.6, kVolumePose);
-  TsdfVolume volume(context(), {96, 1.6, kVolumePose, 4.0, 100.0f});
-  volume.upload(context(), grid);
-  std::normal_distribution<double> g(0.0, 1.0);
-  Vector6d twist;
-  twist << 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng), 0.05 * g(rng);
-  const Pose pose = exp_se3(twist);
+  std::optional<TsdfVolume> volume;
+  random_volume(volume);
   const PreprocessParams params;
   const ReferencePyramid pyramid(context(), kK, params);
   engine::Stream s(context());
   s.begin();
-  pyramid.record(s, raycaster, volume, pose);
+  pyramid.record(s, raycaster, *volume, random_camera());
   s.submit_and_wait();
   const TrackingPyramid levels = pyramid.tracking();
   const auto cast0 = read_back(context(), pyramid.level0());
