@@ -15,7 +15,6 @@ slamm_add_shaders(
     fusion/cull_bricks.comp
     fusion/brick_dispatch.comp
     fusion/integrate.comp
-    fusion/brick_occupancy.comp
     raycast/raycast.comp
     tracking/icp_reduce.comp
     sim/render.comp

@@ -102,6 +102,7 @@ void run(const Options& o) {
   const Raycaster raycaster(context), raycaster_every_brick(context, false);
   const IcpTracker tracker(context, k);
   const ReferencePyramid reference(context, k, PreprocessParams{});
+  std::map<int, std::uint32_t> kept_bricks;  // what fusion's culling kept, per resolution
   for (const int n : o.resolutions) {
     const std::string tag = fmt::format("_{}", n);
     TsdfVolume volume(context, {n, 3.0, Pose(Eigen::Translation3d(-1.5, -1.5, 0.2)), 5.0, 100.0f});
@@ -113,6 +114,7 @@ void run(const Options& o) {
     samples.measure(stream, o, tag, "", [&](engine::Stream& s) {
       integrator.record(s, volume, pre.raw_metres(), pre.level(0).normal, pre.rgba(), nullptr, Pose::Identity());
     });
+    kept_bricks[n] = volume.kept_bricks(context);
     std::vector<RaycastMaps> maps;
     for (int l = 0; l < 3; ++l) maps.emplace_back(context, k.level(l));
     samples.measure(stream, o, tag, "", [&](engine::Stream& s) {
@@ -153,6 +155,11 @@ void run(const Options& o) {
     fmt::print("{:<20} {:>10.3f} {:>10.3f} {:>10.3f}\n", name, s.median, s.min, s.max);
     report["operators"][name] = {{"median_ms", s.median}, {"min_ms", s.min}, {"max_ms", s.max},
                                  {"mean_ms", s.mean}, {"count", s.count}};
+  }
+  for (const auto& [n, kept] : kept_bricks) {
+    const auto total = static_cast<std::uint64_t>(n / 8) * static_cast<std::uint64_t>(n / 8) * static_cast<std::uint64_t>(n / 8);
+    fmt::print("fusion at {}^3 kept {} of {} bricks ({:.1f} %)\n", n, kept, total, 100.0 * kept / static_cast<double>(total));
+    report["fusion_kept_bricks"][std::to_string(n)] = {{"kept", kept}, {"total", total}};
   }
   if (!o.skip_robot) bench_robot_and_sim(context, 5, report);
   if (!o.skip_discovery) bench_discovery(context, 10, report);

@@ -20,11 +20,10 @@ std::uint64_t tile_count(const Intrinsics& k) {
 TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
     : intrinsics_(intrinsics),
       tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
-      cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
+      cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
-      integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
+      integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
                            sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
-      occupancy_(context, {&shaders::fusion_brick_occupancy, {kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
@@ -39,16 +38,15 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
     s.dispatch_2d(tiles_, {depth, normal, tile_buffer_}, push, tiles_x, tiles_y);
     s.fill(list, 0u, 0, 16);
     s.barrier();
-    s.dispatch(cull_, {tile_buffer_, list}, push, engine::groups_for_count(volume.bricks(), 64));
+    s.dispatch(cull_, {tile_buffer_, list, volume.brick_flags()}, push, engine::groups_for_count(volume.bricks(), 64));
     s.barrier();
     s.dispatch(brick_dispatch_, {list}, nullptr, 0, engine::Groups{1, 1, 1});
     s.barrier();
   });
   s.time("integrate", [&] {
     // Without a mask any buffer may stand in for it: the shader does not read it (flags bit 0).
-    s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list, normal}, push, list, 4);
-    s.barrier();
-    s.dispatch_indirect(occupancy_, {list, volume.brick_flags()}, push, list, 4);
+    s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list, normal, volume.brick_flags()}, push,
+                        list, 4);
     s.barrier();
   });
 }

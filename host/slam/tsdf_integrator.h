@@ -32,7 +32,6 @@ class TsdfIntegrator {
   engine::Kernel cull_;
   engine::Kernel brick_dispatch_;
   engine::Kernel integrate_;
-  engine::Kernel occupancy_;
   engine::Buffer tile_buffer_;
 };
 

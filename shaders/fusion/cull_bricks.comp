@@ -12,6 +12,9 @@
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
 layout(std430, binding = 0) readonly buffer Tiles { vec4 tiles[]; };
 layout(std430, binding = 1) buffer List { uint list[]; };
+// Brick flags: a kept brick's is cleared here and set again by integrate.comp if it still
+// holds a surface after the frame.
+layout(std430, binding = 2) writeonly buffer Flags { uint flags[]; };
 
 // A brick covering more tiles than this is kept without looking at them (it is near the camera).
 const uint kMaxTiles = 256;
@@ -72,4 +75,5 @@ void main() {
   if (!keep(brick)) return;
   const uint slot = atomicAdd(list[0], 1u);
   list[4 + slot] = id;
+  flags[id] = 0u;
 }

@@ -23,6 +23,12 @@ layout(std430, binding = 1) readonly buffer Colour { uint rgba[]; };
 layout(std430, binding = 2) readonly buffer Mask { uint mask[]; };
 layout(std430, binding = 3) readonly buffer List { uint list[]; };
 layout(std430, binding = 4) readonly buffer Normal { vec4 normal[]; };
+// Brick flags, then region flags (TsdfVolume): cull_bricks cleared the kept bricks' flags, and
+// every voxel that holds a surface after this frame (observed, tsdf < 1) sets its brick's and
+// region's. Doing it here, rather than in a pass of its own with a workgroup reduction, saves
+// a dispatch over the kept bricks and two barriers, which on lavapipe cost a third as much as
+// the fusion itself.
+layout(std430, binding = 5) buffer Flags { uint flags[]; };
 
 // Depth at sub-pixel uv (pixel centres at integer coordinates), see the header comment.
 float depth_at(vec2 uv, float nearest) {
@@ -37,32 +43,23 @@ float depth_at(vec2 uv, float nearest) {
   return 1.0 / mix(mix(inv.x, inv.y, f.x), mix(inv.z, inv.w, f.x), f.y);
 }
 
-void main() {
-  const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-  if (group >= list[0]) return;
-  const uint id = list[4 + group];
-  const uint bricks = p.n / SLAMM_BRICK;
-  const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
-  const ivec3 c = ivec3(brick * SLAMM_BRICK + gl_LocalInvocationID);
-
+// The voxel at c after this frame (unchanged where the frame does not update it).
+uvec2 fused(ivec3 c, uvec2 voxel) {
   const vec3 pc = transform_point(p.camera_from_volume, (vec3(c) + 0.5) * p.voxel_size);
-  if (pc.z <= 0.0) return;
+  if (pc.z <= 0.0) return voxel;
   const vec2 uv = vec2(p.intrinsics.x * pc.x / pc.z + p.intrinsics.z, p.intrinsics.y * pc.y / pc.z + p.intrinsics.w);
   const int px = int(floor(uv.x + 0.5));
   const int py = int(floor(uv.y + 0.5));
-  if (px < 0 || py < 0 || px >= int(p.image_size.x) || py >= int(p.image_size.y)) return;
+  if (px < 0 || py < 0 || px >= int(p.image_size.x) || py >= int(p.image_size.y)) return voxel;
   const uint pixel = uint(py) * p.image_size.x + uint(px);
-  if (depth[pixel] <= 0.0) return;
-  if ((p.flags & 1u) != 0u && mask[pixel] == 0u) return;
+  if (depth[pixel] <= 0.0) return voxel;
+  if ((p.flags & 1u) != 0u && mask[pixel] == 0u) return voxel;
   const float d = depth_at(uv, depth[pixel]);
   const vec4 n = normal[pixel];
   const float along_normal = n.w > 0.0 ? max(abs(dot(n.xyz, pc / pc.z)), SLAMM_MIN_SDF_COS) : 1.0;
   const float sdf = (d - pc.z) * along_normal;
-  if (sdf < -p.truncation) return;
+  if (sdf < -p.truncation) return voxel;
 
-  Voxels volume = Voxels(p.voxels);
-  const uint index = voxel_index(c, p.n);
-  uvec2 voxel = volume.v[index];
   const vec2 fw = unpackHalf2x16(voxel.x);
   const float f = min(1.0, sdf / p.truncation);
   const float w = fw.y;
@@ -86,5 +83,26 @@ void main() {
     const vec3 colour = (old.rgb * cw + unpackUnorm4x8(rgba[colour_pixel]).rgb) / (cw + 1.0);
     voxel.y = packUnorm4x8(vec4(colour, min(cw + 1.0, 255.0) / 255.0));
   }
-  volume.v[index] = voxel;
+  return voxel;
+}
+
+void main() {
+  const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+  if (group >= list[0]) return;
+  const uint id = list[4 + group];
+  const uint bricks = p.n / SLAMM_BRICK;
+  const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
+  const ivec3 c = ivec3(brick * SLAMM_BRICK + gl_LocalInvocationID);
+  Voxels volume = Voxels(p.voxels);
+  const uint index = voxel_index(c, p.n);
+  const uvec2 before = volume.v[index];
+  const uvec2 after = fused(c, before);
+  if (after != before) volume.v[index] = after;
+  const vec2 fw = unpackHalf2x16(after.x);
+  if (fw.y > 0.0 && fw.x < 1.0) {
+    const uint regions = (bricks + SLAMM_REGION_BRICKS - 1u) / SLAMM_REGION_BRICKS;
+    const uvec3 r = brick / SLAMM_REGION_BRICKS;
+    flags[id] = 1u;
+    flags[bricks * bricks * bricks + (r.z * regions + r.y) * regions + r.x] = 1u;
+  }
 }

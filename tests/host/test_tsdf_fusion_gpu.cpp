@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 
 #include "engine/stream.h"
+#include "engine/transfer.h"
 #include "host/core/gpu_image.h"
 #include "host/slam/tsdf_integrator.h"
 #include "host/slam/tsdf_reference.h"
@@ -101,6 +102,18 @@ class TsdfFusionGpu : public test::GpuTest {
     }
     const TsdfGrid gpu = volume.download(context());
     const auto diff = compare(gpu, cpu, before);
+    // Brick flags as fusion left them: exactly which bricks hold a surface; region flags may
+    // stay set after their surface left (conservative) but must be set wherever one is.
+    const auto flags = engine::download<std::uint32_t>(context(), volume.brick_flags(), volume.bricks() + volume.regions());
+    const auto exact = brick_flags(gpu);
+    ASSERT_EQ(flags.size(), exact.size());
+    std::size_t wrong_bricks = 0, missing_regions = 0;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      if (i < volume.bricks()) wrong_bricks += flags[i] != exact[i];
+      else missing_regions += exact[i] != 0u && flags[i] == 0u;
+    }
+    EXPECT_EQ(wrong_bricks, 0u);
+    EXPECT_EQ(missing_regions, 0u);
     std::printf("[ fusion   ] n=%d: %zu voxels updated, %zu differ, %u of %u bricks kept\n", n, diff.changed, diff.bad,
                 volume.kept_bricks(context()), volume.bricks());
     EXPECT_GT(diff.changed, cpu.count() / 50) << "the frames should update a fair share of the volume";
