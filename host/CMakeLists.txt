@@ -45,7 +45,10 @@ add_library(slamm_host STATIC
   sim/render_world.cpp
   sim/robot_appearance.cpp
   sim/scene_renderer.cpp
-  sim/sim_primitives.cpp)
+  sim/sim_primitives.cpp
+  verify/motion_contours.cpp
+  verify/motion_detector.cpp
+  verify/motion_reference.cpp)
 target_include_directories(slamm_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_host
   PUBLIC slamm_engine slamm_shaders slamm_gpu_structs slamm_opencv glm::glm fmt::fmt Eigen3::Eigen

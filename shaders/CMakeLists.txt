@@ -17,6 +17,7 @@ slamm_add_shaders(
     fusion/integrate.comp
     raycast/raycast.comp
     tracking/icp_reduce.comp
+    verify/motion_diff.comp
     sim/render.comp
     sim/depth_noise.comp
     test/affine.comp

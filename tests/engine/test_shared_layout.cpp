@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine_test_push.h"
+#include "motion_push.h"
 #include "preprocess_push.h"
 #include "slamm_shaders/registry.h"
 
@@ -34,6 +35,9 @@ const Member kShared[] = {
     SLAMM_MEMBER(AffinePush, scale),           SLAMM_MEMBER(AffinePush, count),
     SLAMM_MEMBER(AddressPush, address),        SLAMM_MEMBER(AddressPush, count),
     SLAMM_MEMBER(AddressPush, pad),
+    SLAMM_MEMBER(MotionPush, size),            SLAMM_MEMBER(MotionPush, min_depth_diff),
+    SLAMM_MEMBER(MotionPush, noise_z2),        SLAMM_MEMBER(MotionPush, intensity_diff),
+    SLAMM_MEMBER(MotionPush, flags),
 };
 #undef SLAMM_MEMBER
 
