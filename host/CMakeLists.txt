@@ -46,6 +46,8 @@ add_library(slamm_host STATIC
   sim/robot_appearance.cpp
   sim/scene_renderer.cpp
   sim/sim_primitives.cpp
+  verify/candidate_footprint.cpp
+  verify/candidate_verdicts.cpp
   verify/motion_contours.cpp
   verify/motion_detector.cpp
   verify/motion_reference.cpp)

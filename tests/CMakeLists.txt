@@ -57,6 +57,7 @@ slamm_test(test_tsdf_fusion_gpu "gpu" host/test_tsdf_fusion_gpu.cpp)
 slamm_test(test_raycast_gpu "gpu" host/test_raycast_gpu.cpp)
 slamm_test(test_icp_gpu "gpu" host/test_icp_gpu.cpp)
 slamm_test(test_motion_gpu "gpu" host/test_motion_gpu.cpp)
+slamm_test(test_candidate_verdicts "unit" host/test_candidate_verdicts.cpp)
 slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.
