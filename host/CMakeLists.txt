@@ -50,7 +50,8 @@ add_library(slamm_host STATIC
   verify/candidate_verdicts.cpp
   verify/motion_contours.cpp
   verify/motion_detector.cpp
-  verify/motion_reference.cpp)
+  verify/motion_reference.cpp
+  verify/robot_self_mask.cpp)
 target_include_directories(slamm_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_host
   PUBLIC slamm_engine slamm_shaders slamm_gpu_structs slamm_opencv glm::glm fmt::fmt Eigen3::Eigen

@@ -118,6 +118,8 @@ target_link_libraries(test_plan_execution PRIVATE slamm_planning)
 slamm_test(test_sim_render_gpu "gpu" host/test_sim_render_gpu.cpp)
 # The paper decal: no physics body, and its pixels unchanged by a poke of the object nearest it.
 slamm_test(test_sim_decal_gpu "gpu" host/test_sim_decal_gpu.cpp)
+# The robot's self-mask for motion verification, rendered from its joint state.
+slamm_test(test_robot_self_mask_gpu "gpu" host/test_robot_self_mask_gpu.cpp)
 # Manipulation planning (robot/planning -> slamm_planning): exact convex distances, the arm's
 # collision checker, grasp/poke generation, OMPL plans on the default scene, timing. These link
 # GoogleTest directly instead of going through slamm_test: its support library brings in

@@ -149,4 +149,10 @@ RenderWorld build_render_world(const sim::Scene& scene, const robot::RobotModel&
   return world;
 }
 
+RenderWorld robot_links_only(RenderWorld world) {
+  std::erase_if(world.shapes, [](const RenderShape& s) { return s.id < robot_mask_id(0); });
+  world.decals.clear();
+  return world;
+}
+
 }  // namespace slamm

@@ -66,6 +66,10 @@ std::uint32_t robot_mask_id(std::size_t link);
 RenderWorld build_render_world(const sim::Scene& scene, const robot::RobotModel& robot,
                                const SimState& state, bool draw_robot = true);
 
+// Only the robot's links of `world`: no floor, table, objects or decals. Rendered, its mask is
+// the robot's self-mask from its known joint state (what motion verification leaves out).
+RenderWorld robot_links_only(RenderWorld world);
+
 // The floor colour: MuJoCo's floor geom (robot/sim/mjcf_writer.cpp) is 0.4 gray too.
 inline constexpr float kFloorGray = 0.4f;
 

@@ -59,7 +59,7 @@ SceneRenderer::SceneRenderer(engine::Context& context, sim::Scene scene, robot::
                      sizeof(gpu::SimNoisePush),
                      {64, 1, 1},
                      {}}),
-      world_(build_render_world(scene_, robot_, initial_sim_state(scene_), options_.draw_robot)),
+      world_(world_of(initial_sim_state(scene_))),
       primitive_capacity_(primitive_count(world_)),
       light_capacity_(light_count(world_)),
       primitives_(context, primitive_capacity_ * sizeof(gpu::SimPrimitive),
@@ -78,8 +78,13 @@ sim::Pose SceneRenderer::head_camera_pose(double head_pan) const {
   return slamm::head_camera_pose(scene_, robot_.head(), head_pan);
 }
 
+RenderWorld SceneRenderer::world_of(const SimState& state) const {
+  RenderWorld world = build_render_world(scene_, robot_, state, options_.draw_robot);
+  return options_.draw_scene ? world : robot_links_only(std::move(world));
+}
+
 void SceneRenderer::prepare(const SimState& state, const sim::Pose& T_world_camera) {
-  world_ = build_render_world(scene_, robot_, state, options_.draw_robot);
+  world_ = world_of(state);
   const auto primitives = pack_primitives(world_);
   const auto lights = pack_lights(world_);
   // The scene fixes the counts; a mismatch would be a bug in build_render_world.

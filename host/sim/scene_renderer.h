@@ -41,6 +41,7 @@ struct SimFrame {
 
 struct SceneRendererOptions {
   bool draw_robot = true;  // false: only the floor, table and objects
+  bool draw_scene = true;  // false: only the robot (its self-mask; render_world.h robot_links_only)
 };
 
 class SceneRenderer {
@@ -69,6 +70,8 @@ class SceneRenderer {
     return render(state, head_camera_pose(state.robot.head_pan));
   }
 
+  // What prepare() renders of a state, as the options say.
+  RenderWorld world_of(const SimState& state) const;
   // The world of the last prepare(), for the CPU reference.
   const RenderWorld& world() const noexcept { return world_; }
 
