@@ -15,6 +15,14 @@ add_library(slamm_host STATIC
   io/tum_dataset.cpp
   mesh/marching_cubes.cpp
   mesh/marching_cubes_tables.cpp
+  objects/colour_histograms.cpp
+  objects/level_set.cpp
+  objects/level_set_kernels.cpp
+  objects/level_set_params.cpp
+  objects/level_set_reference.cpp
+  objects/mask_image.cpp
+  objects/signed_distance.cpp
+  objects/tracking_domain.cpp
   pipeline/discover_job.cpp
   pipeline/discovery_input.cpp
   pipeline/discovery_report.cpp

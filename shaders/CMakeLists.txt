@@ -17,6 +17,8 @@ slamm_add_shaders(
     fusion/integrate.comp
     raycast/raycast.comp
     tracking/icp_reduce.comp
+    levelset/levelset_evolve.comp
+    levelset/levelset_heaviside.comp
     verify/motion_diff.comp
     sim/render.comp
     sim/depth_noise.comp

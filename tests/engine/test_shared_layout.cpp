@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine_test_push.h"
+#include "levelset_push.h"
 #include "motion_push.h"
 #include "preprocess_push.h"
 #include "slamm_shaders/registry.h"
@@ -38,6 +39,11 @@ const Member kShared[] = {
     SLAMM_MEMBER(MotionPush, size),            SLAMM_MEMBER(MotionPush, min_depth_diff),
     SLAMM_MEMBER(MotionPush, noise_z2),        SLAMM_MEMBER(MotionPush, intensity_diff),
     SLAMM_MEMBER(MotionPush, flags),
+    SLAMM_MEMBER(LevelsetPush, size),          SLAMM_MEMBER(LevelsetPush, roi_origin),
+    SLAMM_MEMBER(LevelsetPush, roi_size),      SLAMM_MEMBER(LevelsetPush, time_step),
+    SLAMM_MEMBER(LevelsetPush, epsilon),       SLAMM_MEMBER(LevelsetPush, data_weight),
+    SLAMM_MEMBER(LevelsetPush, distance_weight), SLAMM_MEMBER(LevelsetPush, curvature_weight),
+    SLAMM_MEMBER(LevelsetPush, min_gradient),
 };
 #undef SLAMM_MEMBER
 
