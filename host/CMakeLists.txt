@@ -46,6 +46,7 @@ add_library(slamm_host STATIC
   slam/tsdf_reference.cpp
   slam/tsdf_view.cpp
   slam/tsdf_volume.cpp
+  slam/volume_fit.cpp
   slam/trajectory_metrics.cpp
   sim/head_camera.cpp
   sim/render_bench.cpp

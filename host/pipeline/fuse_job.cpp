@@ -22,32 +22,10 @@
 #include "host/slam/raycaster.h"
 #include "host/slam/scene_slam.h"
 #include "host/slam/trajectory_metrics.h"
+#include "host/slam/volume_fit.h"
 
 namespace slamm {
 namespace {
-
-// A cube around the first frame's points (in the world frame), 20 % larger plus 20 cm, so the
-// camera's motion keeps the scene inside.
-TsdfVolumeConfig fit_volume(const io::RgbdFrame& frame, const Intrinsics& k, double depth_scale, const Pose& pose,
-                            const FuseOptions& o, const PreprocessParams& pre) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
-  for (int y = 0; y < k.height; y += 4) {
-    for (int x = 0; x < k.width; x += 4) {
-      const double z = frame.depth.at(x, y) * depth_scale;
-      if (z < double{pre.min_depth} || z > double{pre.max_depth}) continue;
-      const Eigen::Vector3d p = pose * Eigen::Vector3d((x - double{k.cx}) / double{k.fx} * z,
-                                                       (y - double{k.cy}) / double{k.fy} * z, z);
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  TsdfVolumeConfig config;
-  config.resolution = o.resolution;
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  config.side = o.volume_size ? *o.volume_size : std::min(6.0, (hi - lo).maxCoeff() * 1.2 + 0.2);
-  config.world_from_volume = Pose(Eigen::Translation3d(centre - Eigen::Vector3d::Constant(config.side / 2)));
-  return config;
-}
 
 nlohmann::json summary_json(const std::vector<double>& values) {
   const Summary s = summarize(values);
@@ -71,7 +49,7 @@ void run_fuse(const FuseOptions& o) {
   config.preprocess.depth_scale = static_cast<float>(dataset->depth_scale());
   if (o.photometric_weight) config.icp.photometric_weight = *o.photometric_weight;
   if (o.icp_iterations) config.icp.iterations = *o.icp_iterations;
-  config.volume = fit_volume(first, k, dataset->depth_scale(), initial, o, config.preprocess);
+  config.volume = fit_volume(first.depth, k, initial, config.preprocess, {.resolution = o.resolution, .side = o.volume_size});
   if (o.truncation_voxels) config.volume.truncation_voxels = *o.truncation_voxels;
   SceneSlam slam(context, k, config, initial);
 
