@@ -41,7 +41,7 @@ TrackingPyramid SceneSlam::live_pyramid() const {
 }
 
 FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                                     const Pose* known_pose) {
+                                     const Pose* known_pose, Fusion fusion) {
   const auto start = std::chrono::steady_clock::now();
   FrameReport report;
   report.tracked_pose = pose_;  // what E starts from; it stays when there is no model yet
@@ -69,19 +69,44 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
   }
 
   // F and Upsilon: fuse only frames whose pose is known (the first, or tracked ones); a frame
-  // that failed to track keeps the last good pose and the model as it was.
+  // that failed to track keeps the last good pose and the model as it was. Without fusion the
+  // model is still ray cast at the new pose: the next frame tracks against it.
+  const bool fuse = fusion == Fusion::on || fused_ == 0;
   if (fused_ == 0 || report.tracked) {
     stream_.begin();
-    integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal,
-                       preprocessor_.rgba(), nullptr,
-                       pose_, config_.range);
+    if (fuse) {
+      integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal,
+                         preprocessor_.rgba(), nullptr, pose_, config_.range);
+    }
     reference_.record(stream_, raycaster_, volume_, pose_, config_.range);
     stream_.submit_and_wait();
     report.integrate_ms = sum_ms(stream_, "integrate");
     report.raycast_ms = sum_ms(stream_, "raycast");
-    ++fused_;
+    if (fuse) ++fused_;
   }
   report.world_from_camera = pose_;
+  cast_pose_.reset();
+  ++frames_;
+  report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+FrameReport SceneSlam::view_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                  const Pose& world_from_camera) {
+  const auto start = std::chrono::steady_clock::now();
+  FrameReport report;
+  preprocessor_.upload(depth, rgba);
+  stream_.begin();
+  preprocessor_.record(stream_);
+  const bool cast = !cast_pose_ || cast_pose_->matrix() != world_from_camera.matrix();
+  if (cast) reference_.record(stream_, raycaster_, volume_, world_from_camera, config_.range);
+  stream_.submit_and_wait();
+  report.preprocess_ms = sum_ms(stream_, "") - sum_ms(stream_, "raycast");
+  report.raycast_ms = sum_ms(stream_, "raycast");
+  pose_ = world_from_camera;
+  cast_pose_ = world_from_camera;
+  report.tracked = true;
+  report.tracked_pose = report.world_from_camera = pose_;
   ++frames_;
   report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return report;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct FrameReport {
   double frame_ms = 0;        // wall-clock of the whole frame on the host
 };
 
+// Fusion::off tracks and ray casts but leaves S_0 as it is: while the robot moves things, motion
+// verification compares the live frames against the scene as it was mapped.
+enum class Fusion { on, off };
+
 class SceneSlam {
  public:
   SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
@@ -48,13 +53,22 @@ class SceneSlam {
   // With `known_pose` the frame is fused at that pose (e.g. ground truth) instead of the tracked
   // one; tracking still runs, and the report holds its estimate in `tracked_pose`.
   FrameReport process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                            const Pose* known_pose = nullptr);
+                            const Pose* known_pose = nullptr, Fusion fusion = Fusion::on);
+
+  // Preprocesses a frame and ray casts S_0 at a pose known from elsewhere, without E or F: while
+  // the robot manipulates, its head stands still and the camera pose follows from the head's
+  // joint (the paper tracks O_0 with E here; with a still head that only adds noise and time).
+  // The ray cast is skipped when the pose equals the last one cast.
+  FrameReport view_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                         const Pose& world_from_camera);
 
   const Pose& pose() const noexcept { return pose_; }
   const TsdfVolume& volume() const noexcept { return volume_; }
   // The model ray cast at the current pose, full resolution (the virtual image).
   const RaycastMaps& virtual_view() const noexcept { return reference_.level0(); }
   std::size_t frames() const noexcept { return frames_; }
+  // The last frame's preprocessed maps (its metric depth and intensity for motion verification).
+  const Preprocessor& live() const noexcept { return preprocessor_; }
 
  private:
   TrackingPyramid live_pyramid() const;
@@ -70,6 +84,7 @@ class SceneSlam {
   Pose pose_;
   std::size_t frames_ = 0;
   std::size_t fused_ = 0;
+  std::optional<Pose> cast_pose_;  // where virtual_view() was cast by view_frame, if it was
 };
 
 }  // namespace slamm
