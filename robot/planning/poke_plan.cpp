@@ -1,4 +1,5 @@
-// One poke candidate made into an untimed plan: transit -> poke -> retreat, fingers closed.
+// One poke candidate made into an untimed plan: transit -> poke -> retreat -> transit back,
+// fingers closed.
 #include "robot/planning/planning_context.h"
 
 namespace slamm::planning {
@@ -24,6 +25,11 @@ std::optional<ManipulationPlan> plan_poke(ArmContext& ctx, const PokeCandidate& 
   if (!retreat) return std::nullopt;
   const auto to_start = ctx.transit(in_free_space, ctx.q_current(), *q_start);
   if (!to_start) return std::nullopt;
+  // Back to where the arm started: out of the other arm's way for the next manipulation, and
+  // out of the head camera's view of what was pushed (motion verification watches it). Clear of
+  // everything but the pushed object, whose new place is not known.
+  const auto back = ctx.transit(ctx.checker(free, false), retreat->back(), ctx.q_current());
+  if (!back) return std::nullopt;
 
   ManipulationPlan plan;
   plan.kind = PlanKind::poke;
@@ -33,6 +39,7 @@ std::optional<ManipulationPlan> plan_poke(ArmContext& ctx, const PokeCandidate& 
   plan.segments.push_back({SegmentKind::transit, *to_start, {}, closed, free, true});
   plan.segments.push_back({SegmentKind::poke, *push, {}, closed, contact, true});
   plan.segments.push_back({SegmentKind::retreat, *retreat, {}, closed, contact, true});
+  plan.segments.push_back({SegmentKind::transit, *back, {}, closed, free, false});
   return plan;
 }
 
