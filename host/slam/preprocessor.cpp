@@ -61,7 +61,7 @@ void Preprocessor::upload(const Image<std::uint16_t>& raw_depth, const Image<std
   rgba_upload_.flush();
 }
 
-void Preprocessor::record(engine::Stream& s) const {
+void Preprocessor::record_metric(engine::Stream& s) const {
   const auto& k0 = levels_[0].intrinsics;
   const auto push0 = make_push(params_, k0);
   s.time("upload", [&] {
@@ -72,6 +72,11 @@ void Preprocessor::record(engine::Stream& s) const {
   s.time("depth_to_metres", [&] { kernels_.depth_to_metres(s, push0, raw_, raw_metres_); });
   s.time("intensity", [&] { kernels_.intensity(s, push0, rgba_, levels_[0].intensity); });
   s.barrier();
+}
+
+void Preprocessor::record(engine::Stream& s) const {
+  record_metric(s);
+  const auto push0 = make_push(params_, levels_[0].intrinsics);
   s.time("bilateral", [&] { kernels_.bilateral(s, push0, raw_metres_, levels_[0].depth); });
   s.barrier();
   for (std::size_t l = 1; l < levels_.size(); ++l) {

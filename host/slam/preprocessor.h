@@ -35,6 +35,9 @@ class Preprocessor {
   // Records the whole stage (upload copies, every kernel, barriers, one timing scope per kernel
   // and level). Outputs are ready after the stream's next barrier or submit.
   void record(engine::Stream& stream) const;
+  // Only the first part: the metric depth (raw_metres) and level 0's intensity, which is all
+  // motion verification compares (SceneSlam::view_frame).
+  void record_metric(engine::Stream& stream) const;
 
   const Intrinsics& intrinsics() const noexcept { return intrinsics_; }
   const PreprocessParams& params() const noexcept { return params_; }

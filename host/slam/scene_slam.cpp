@@ -97,7 +97,7 @@ FrameReport SceneSlam::view_frame(const Image<std::uint16_t>& depth, const Image
   FrameReport report;
   preprocessor_.upload(depth, rgba);
   stream_.begin();
-  preprocessor_.record(stream_);
+  preprocessor_.record_metric(stream_);
   const bool cast = !cast_pose_ || cast_pose_->matrix() != world_from_camera.matrix();
   if (cast) reference_.record(stream_, raycaster_, volume_, world_from_camera, config_.range);
   stream_.submit_and_wait();

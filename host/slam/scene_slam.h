@@ -55,7 +55,9 @@ class SceneSlam {
   FrameReport process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                             const Pose* known_pose = nullptr, Fusion fusion = Fusion::on);
 
-  // Preprocesses a frame and ray casts S_0 at a pose known from elsewhere, without E or F: while
+  // Preprocesses a frame (its metric depth and intensity only: live().level(0)'s depth, vertex
+  // and normal maps are left as they were) and ray casts S_0 at a pose known from elsewhere,
+  // without E or F: while
   // the robot manipulates, its head stands still and the camera pose follows from the head's
   // joint (the paper tracks O_0 with E here; with a still head that only adds noise and time).
   // The ray cast is skipped when the pose equals the last one cast.
