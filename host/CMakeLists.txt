@@ -23,10 +23,14 @@ add_library(slamm_host STATIC
   objects/mask_image.cpp
   objects/signed_distance.cpp
   objects/tracking_domain.cpp
+  pipeline/candidate_box.cpp
   pipeline/discover_job.cpp
   pipeline/discovery_input.cpp
   pipeline/discovery_report.cpp
   pipeline/fuse_job.cpp
+  pipeline/motion_watch.cpp
+  pipeline/run_figures.cpp
+  pipeline/run_job.cpp
   pipeline/sim_bench.cpp
   pipeline/sim_job.cpp
   slam/icp_params.cpp

@@ -11,5 +11,6 @@ void add_bench_command(CLI::App& app);
 void add_fuse_command(CLI::App& app);
 void add_sim_command(CLI::App& app);
 void add_discover_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace slamm::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   slamm::app::add_fuse_command(app);
   slamm::app::add_sim_command(app);
   slamm::app::add_discover_command(app);
+  slamm::app::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -89,7 +89,9 @@ struct Action {
   Side side = Side::left;
   GripperAction grip = GripperAction::close;
   JointTrajectory trajectory;
-  std::string object;  // plan
+  std::string object;  // plan: a scene object by name (the world's truth is its estimate) ...
+  std::optional<planning::ObjectEstimate> estimate;  // ... or a perceived one
+  std::vector<planning::ObjectEstimate> obstacles;    // with a perceived target: the other objects
   bool grasp = false;  // plan
   int group = -1;      // the plan this step came from (a failure drops the rest of it)
   std::string label;
@@ -185,19 +187,25 @@ struct SimSession::Impl {
   // Plans a poke or grasp from the current state and puts its commands at the front.
   void expand_plan(const Action& a) {
     const sim::Scene now = current_scene();
-    const std::size_t index = *robot.world().find_object(a.object);
     planning::PlanRequest request;
-    request.target = planning::estimate_from_object(now.objects[index]);
     request.current = robot.joint_state().position;
     request.T_world_camera = renderer.head_camera_pose(request.current.head_pan);
     request.allow_grasp = a.grasp;
-    const planning::PlanningScene ps = planning::planning_scene_from(now, a.object);
+    // A perceived target is planned among the perceived obstacles and the table (whose place the
+    // robot is given, as its own base's); a named one among the world's true objects.
+    const planning::PlanningScene ps = a.estimate ? planning::planning_scene_from(now.T_world_torso, now.table, a.obstacles)
+                                                  : planning::planning_scene_from(now, a.object);
+    request.target = a.estimate ? *a.estimate
+                                : planning::estimate_from_object(now.objects[*robot.world().find_object(a.object)]);
+    last_plan_failure.reset();
     const auto t0 = std::chrono::steady_clock::now();
     const planning::PlanOutcome outcome = planner.plan(ps, request);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!outcome.ok()) {
       const std::string why = fmt::format("{}: {}", planning::to_string(outcome.failure().reason), outcome.failure().detail);
       log_command(a.label, "planning failed: " + why);
+      last_plan_failure = why;
+      if (a.estimate) return;  // perception asked: the caller reads the failure
       if (!demo_mode) throw std::runtime_error(fmt::format("{}: planning failed: {}", a.label, why));
       std::fprintf(stdout, "%s: planning failed (%s); skipped\n", a.label.c_str(), why.c_str());
       return;
@@ -307,7 +315,7 @@ struct SimSession::Impl {
     const auto r1 = std::chrono::steady_clock::now();
     render_ms += std::chrono::duration<double, std::milli>(r1 - r0).count();
     record_state();
-    sink(SimRecord{frame_index, robot.time(), &frame});
+    sink(SimRecord{frame_index, robot.time(), &frame, &state.robot});
     frame_times.push_back(robot.time());
 
     const auto p0 = std::chrono::steady_clock::now();
@@ -333,6 +341,7 @@ struct SimSession::Impl {
   planning::ManipulationPlanner planner;
   std::optional<int> forced_frames;
   bool demo_mode = false;
+  std::optional<std::string> last_plan_failure;
   std::deque<Action> queue;
   bool exploring = false;
   int explore_end = 0;
@@ -359,6 +368,28 @@ SimSession::~SimSession() = default;
 bool SimSession::step(const std::function<void(const SimRecord&)>& sink) { return impl_->step(sink); }
 const sim::Scene& SimSession::scene() const { return impl_->scene; }
 const Intrinsics& SimSession::intrinsics() const { return impl_->renderer.intrinsics(); }
+const robot::RobotModel& SimSession::robot_model() const { return impl_->robot.model(); }
+
+void SimSession::manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
+                            bool allow_grasp) {
+  impl_->queue.push_back({.kind = Action::Kind::plan,
+                          .estimate = target,
+                          .obstacles = std::move(obstacles),
+                          .grasp = allow_grasp,
+                          .label = (allow_grasp ? "grasp " : "poke ") + target.name});
+  impl_->settle = 0;
+}
+
+void SimSession::look(double head_pan) {
+  impl_->queue.push_back({.kind = Action::Kind::head, .angle = head_pan, .label = fmt::format("head to {:.2f}", head_pan)});
+  impl_->settle = 0;
+}
+
+bool SimSession::idle() const {
+  return !impl_->exploring && impl_->queue.empty() && !impl_->robot.poll().running();
+}
+
+const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->last_plan_failure; }
 double SimSession::render_ms() const { return impl_->render_ms; }
 double SimSession::physics_ms() const { return impl_->physics_ms; }
 

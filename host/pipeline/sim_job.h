@@ -25,6 +25,7 @@
 
 #include "engine/context.h"
 #include "host/sim/scene_renderer.h"
+#include "robot/planning/planning_scene.h"
 #include "robot/sim/scene.h"
 
 namespace slamm {
@@ -58,6 +59,7 @@ struct SimRecord {
   int index = 0;
   double time = 0;  // simulated seconds
   const SimFrame* frame = nullptr;
+  const robot::RobotState* joints = nullptr;  // the state the frame shows
 };
 
 // The simulated world under a script, one camera frame at a time (for run_sim and the bench).
@@ -78,6 +80,20 @@ class SimSession {
 
   const sim::Scene& scene() const;
   const Intrinsics& intrinsics() const;
+  const robot::RobotModel& robot_model() const;
+
+  // Queues a manipulation of a perceived object (`slamm run`): planned when it starts, from the
+  // robot's state then, among the table and `obstacles` (the other perceived objects), not the
+  // world's truth. A grasp when one fits and allow_grasp, else a poke. If planning fails the
+  // session goes on idle and last_plan_failure() says why.
+  void manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
+                  bool allow_grasp);
+  // Queues turning the head to a pan angle (radians).
+  void look(double head_pan);
+  // Nothing queued, running or exploring.
+  bool idle() const;
+  // Why the latest plan failed; empty after one that succeeded.
+  const std::optional<std::string>& last_plan_failure() const;
   // JSON text of objects.json / robot.json for the frames stepped so far.
   std::string objects_json() const;
   std::string robot_json() const;

@@ -159,5 +159,12 @@ TEST(Cli, BenchRefusesTooFewRuns) {
   EXPECT_NE(r.status, -1);
 }
 
+TEST(Cli, RunRejectsBadFrameCounts) {
+  const TempDir out;
+  expect_one_line_error(run_slamm("run --out '" + out.path().string() + "' --explore-frames 1"), "--explore-frames");
+  expect_one_line_error(run_slamm("run --out '" + out.path().string() + "' --explore-frames 20 --discovery-frames 30"),
+                        "--discovery-frames");
+}
+
 }  // namespace
 }  // namespace slamm

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "host/pipeline/candidate_box.h"
 #include "host/verify/candidate_verdicts.h"
 
 namespace slamm {
@@ -56,6 +57,24 @@ TEST(CandidateVerdicts, VerifiesTheCandidateThatMovesAndNotTheOther) {
   EXPECT_EQ(verdicts.evidence()[1].frames_seen, 3);
   EXPECT_LT(verdicts.evidence()[1].max_share, 0.05);
   EXPECT_THROW(verdicts.observe(13, cv::Mat1b(10, 10, std::uint8_t{0}), Pose::Identity()), std::invalid_argument);
+}
+
+TEST(CandidateVerdicts, OnlyTheManipulatedCandidateGathersEvidence) {
+  CandidateVerdicts verdicts({cube(-0.2), cube(0.2)}, kCamera);
+  const cv::Mat1b motion(480, 640, std::uint8_t{255});
+  for (int frame = 0; frame < 3; ++frame) verdicts.observe(frame, motion, Pose::Identity(), 1);
+  EXPECT_FALSE(verdicts.verified(0));
+  EXPECT_EQ(verdicts.evidence()[0].frames_seen, 0);
+  EXPECT_TRUE(verdicts.verified(1));
+}
+
+TEST(DistinctCandidates, OneObjectWithTwoLabelsIsOneCandidate) {
+  // Candidates 0 and 2 are one 10 cm cube seen as two segments 2 cm apart; 1 stands 20 cm away.
+  OrientedBox a = cube(0), b = cube(0.2), c = cube(0.02);
+  EXPECT_EQ(distinct_candidates({a, b, c}, {500, 800, 900}), (std::vector<std::size_t>{1, 2}));
+  EXPECT_EQ(distinct_candidates({a, b, c}, {950, 800, 900}), (std::vector<std::size_t>{0, 1}));
+  // Two cubes side by side (12 cm apart) stay two.
+  EXPECT_EQ(distinct_candidates({a, cube(0.12)}, {1, 1}), (std::vector<std::size_t>{0, 1}));
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+#include "host/pipeline/motion_watch.h"
+
+#include "host/core/gpu_image.h"
+
+namespace slamm {
+
+MotionWatch::MotionWatch(engine::Context& context, const sim::Scene& scene, const robot::RobotModel& robot,
+                         const Intrinsics& intrinsics, const MotionParams& params)
+    : context_(context),
+      detector_(context, intrinsics, params),
+      self_mask_(context, scene, robot),
+      exclude_(context,
+               static_cast<std::uint64_t>(intrinsics.width) * static_cast<std::uint64_t>(intrinsics.height) * 4,
+               engine::MemoryIntent::DeviceLocal, "robot self-mask"),
+      stream_(context) {}
+
+MotionSegmentation MotionWatch::observe(const SceneSlam& slam, const robot::RobotState& joints) {
+  upload_image(context_, exclude_, self_mask_.render(joints, slam.pose()));
+  stream_.begin();
+  detector_.record(stream_, slam.virtual_view(), slam.live().raw_metres(), slam.live().level(0).intensity, &exclude_);
+  stream_.submit_and_wait();
+  gpu_ms_ = 0;
+  for (const auto& t : stream_.timings()) gpu_ms_ += t.ms;
+  return motion_regions(detector_.read_back(), detector_.params());
+}
+
+}  // namespace slamm

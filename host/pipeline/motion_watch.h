@@ -1,0 +1,36 @@
+// Gamma on the live frames of a run (DESIGN.md section 5): the robot's self-mask from its joint
+// state, the per-pixel comparison of the live frame with S_0's virtual view at the live pose
+// (SceneSlam's last frame), and the cleaned motion regions with their contours.
+#pragma once
+
+#include "engine/buffer.h"
+#include "engine/context.h"
+#include "engine/stream.h"
+#include "host/slam/scene_slam.h"
+#include "host/verify/motion_contours.h"
+#include "host/verify/motion_detector.h"
+#include "host/verify/robot_self_mask.h"
+
+namespace slamm {
+
+class MotionWatch {
+ public:
+  MotionWatch(engine::Context& context, const sim::Scene& scene, const robot::RobotModel& robot,
+              const Intrinsics& intrinsics, const MotionParams& params = {});
+
+  // The motion regions of SceneSlam's last frame, with the robot (at `joints`, seen from the
+  // frame's pose) left out.
+  MotionSegmentation observe(const SceneSlam& slam, const robot::RobotState& joints);
+
+  double gpu_ms() const noexcept { return gpu_ms_; }  // of the last observe
+
+ private:
+  engine::Context& context_;
+  MotionDetector detector_;
+  RobotSelfMask self_mask_;
+  engine::Buffer exclude_;
+  engine::Stream stream_;
+  double gpu_ms_ = 0;
+};
+
+}  // namespace slamm

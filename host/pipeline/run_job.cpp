@@ -1,0 +1,300 @@
+#include "host/pipeline/run_job.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/context.h"
+#include "host/core/input_error.h"
+#include "host/core/stats.h"
+#include "host/discovery/candidates.h"
+#include "host/discovery/overlay.h"
+#include "host/discovery/spectral_superpixels.h"
+#include "host/discovery/support_plane.h"
+#include "host/io/atomic_file.h"
+#include "host/io/gltf_writer.h"
+#include "host/io/image_io.h"
+#include "host/io/ply_writer.h"
+#include "host/io/trajectory_io.h"
+#include "host/mesh/marching_cubes.h"
+#include "host/pipeline/candidate_box.h"
+#include "host/pipeline/discovery_report.h"
+#include "host/pipeline/motion_watch.h"
+#include "host/pipeline/run_figures.h"
+#include "host/pipeline/sim_job.h"
+#include "host/sim/render_world.h"
+#include "host/slam/scene_slam.h"
+#include "host/slam/volume_fit.h"
+#include "host/verify/candidate_verdicts.h"
+#include "robot/sim/scene_parser.h"
+
+namespace slamm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// The table is within 2 m of the head camera; the floor and the room behind it are not S_0's business.
+constexpr double kSceneDepth = 2.0;
+
+nlohmann::json summary_json(const std::vector<double>& values) {
+  if (values.empty()) return nullptr;
+  const Summary s = summarize(values);
+  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max}};
+}
+
+cv::Mat3b bgr_of(const Image<std::uint32_t>& rgba) {
+  cv::Mat3b bgr(rgba.height, rgba.width);
+  for (int y = 0; y < rgba.height; ++y) {
+    for (int x = 0; x < rgba.width; ++x) {
+      const std::uint32_t c = rgba.at(x, y);
+      bgr(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
+                            static_cast<std::uint8_t>(c));
+    }
+  }
+  return bgr;
+}
+
+cv::Mat1f depth_of(const Image<float>& depth) {
+  return cv::Mat1f(depth.height, depth.width, const_cast<float*>(depth.pixels.data())).clone();
+}
+
+// Evaluation only (the run never reads it): the scene item that most of a candidate's pixels
+// show in the simulator's instance masks of the discovery frames.
+std::string truth_of(const discovery::Candidate& c, const discovery::LabelVideo& labels,
+                     const std::vector<Image<std::uint32_t>>& masks, const sim::Scene& scene) {
+  std::map<std::uint32_t, std::size_t> votes;
+  for (std::size_t t = 0; t < labels.size(); ++t) {
+    for (int y = 0; y < labels[t].rows; ++y) {
+      for (int x = 0; x < labels[t].cols; ++x) {
+        if (labels[t](y, x) == c.label) ++votes[masks[t].at(x, y)];
+      }
+    }
+  }
+  std::uint32_t best = 0;
+  std::size_t most = 0;
+  for (const auto& [id, n] : votes) {
+    if (n > most) best = id, most = n;
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (best == object_mask_id(i)) return scene.objects[i].name;
+  }
+  for (std::size_t d = 0; d < scene.decals.size(); ++d) {
+    if (best == decal_mask_id(d)) return scene.decals[d].name;
+  }
+  return best >= robot_mask_id(0) ? "robot" : "background";
+}
+
+struct Exploration {
+  discovery::DiscoveryVideo video;
+  std::vector<Image<std::uint32_t>> masks;  // ground truth of the video's frames, for evaluation
+  std::vector<io::StampedPose> trajectory;
+  std::vector<double> frame_ms;
+  int tracking_failures = 0;
+  Pose slam_from_head = Pose::Identity();  // SLAM's last pose times the head kinematics' inverse
+};
+
+}  // namespace
+
+void run_loop(const RunOptions& o) {
+  if (o.explore_frames < 2) throw InputError("--explore-frames", "must be at least 2");
+  if (o.discovery_frames < 2 || o.discovery_frames > o.explore_frames) {
+    throw InputError("--discovery-frames", fmt::format("must be between 2 and --explore-frames ({})", o.explore_frames));
+  }
+  const sim::Scene scene = o.scene ? sim::load_scene(*o.scene) : sim::default_scene();
+  std::error_code ec;
+  std::filesystem::create_directories(o.out / "figures", ec);
+  if (ec) throw InputError(o.out, "cannot create the output folder");
+
+  engine::Context context;
+  SimSession session(context, scene, SimScript{}, o.explore_frames);
+  const Intrinsics k = session.intrinsics();
+  std::optional<SceneSlam> slam;
+  Exploration ex;
+  ex.video.K = k;
+  const int stride = o.explore_frames / o.discovery_frames;
+
+  // Explore: E and F on every frame.
+  fmt::print("explore: {} frames\n", o.explore_frames);
+  std::fflush(stdout);
+  const auto explore_start = Clock::now();
+  for (int i = 0; i < o.explore_frames; ++i) {
+    session.step([&](const SimRecord& r) {
+      const SimFrame& f = *r.frame;
+      if (!slam) {
+        SceneSlamConfig config;
+        config.volume = fit_volume(f.depth_mm, k, f.T_world_camera, config.preprocess,
+                                   {.resolution = o.resolution, .max_depth = kSceneDepth});
+        slam.emplace(context, k, config, f.T_world_camera);
+      }
+      const FrameReport report = slam->process_frame(f.depth_mm, f.rgba);
+      if (i > 0 && !report.tracked) ++ex.tracking_failures;
+      ex.trajectory.push_back({r.time, report.world_from_camera});
+      ex.frame_ms.push_back(report.frame_ms);
+      ex.slam_from_head = report.world_from_camera * f.T_world_camera.inverse();
+      if (i % stride == 0 && static_cast<int>(ex.video.frames.size()) < o.discovery_frames) {
+        ex.video.frames.push_back({bgr_of(f.rgba), depth_of(f.depth), report.world_from_camera});
+        ex.masks.push_back(f.mask);
+      }
+    });
+  }
+  const double explore_s = ms_since(explore_start) / 1000;
+  fmt::print("explore: done in {:.1f} s, {} tracking failures\n", explore_s, ex.tracking_failures);
+  std::fflush(stdout);
+
+  // Discover: D on the K frames.
+  const auto discover_start = Clock::now();
+  const auto plane = discovery::fit_support_plane(ex.video);
+  if (!plane) throw std::runtime_error("discover: no support plane in the exploration frames' depth");
+  discovery::SpectralTimings timings;
+  const discovery::LabelVideo labels = discovery::spectral_segments(ex.video, {}, {}, &timings);
+  const std::vector<discovery::Candidate> segments = discovery::extract_candidates(ex.video, labels, *plane);
+  std::vector<OrientedBox> segment_boxes;
+  std::vector<std::size_t> pixel_counts;
+  for (const auto& c : segments) {
+    segment_boxes.push_back(candidate_box(c, *plane));
+    pixel_counts.push_back(c.pixel_count);
+  }
+  std::vector<discovery::Candidate> candidates;
+  for (const std::size_t i : distinct_candidates(segment_boxes, pixel_counts)) candidates.push_back(segments[i]);
+  const double discover_s = ms_since(discover_start) / 1000;
+  fmt::print("discover: {} candidates ({} segments) in {:.1f} s\n", candidates.size(), segments.size(), discover_s);
+  std::vector<std::string> frame_ids;
+  for (std::size_t t = 0; t < ex.video.frames.size(); ++t) frame_ids.push_back(fmt::format("{:06d}", t * static_cast<std::size_t>(stride)));
+  for (const std::size_t t : {std::size_t{0}, ex.video.frames.size() - 1}) {
+    io::write_image_atomic(o.out / "figures" / fmt::format("discovery_{}.png", frame_ids[t]),
+                           discovery::draw_overlay(ex.video.frames[t].bgr, labels[t], candidates, t));
+  }
+
+  std::vector<OrientedBox> boxes;
+  std::vector<planning::ObjectEstimate> estimates;
+  for (const auto& c : candidates) {
+    boxes.push_back(candidate_box(c, *plane));
+    estimates.push_back(candidate_estimate(c, *plane, fmt::format("candidate_{:02d}", c.id)));
+  }
+  CandidateVerdicts verdicts(boxes, k);
+  MotionWatch watch(context, scene, session.robot_model(), k);
+
+  // Manipulate and watch, one candidate at a time. Motion evidence for a candidate is what is
+  // new in its footprint since its manipulation began: what earlier pokes moved into it
+  // (S_0 is not updated while things move) is in the window's first frame already.
+  std::vector<std::string> outcome(candidates.size());
+  std::vector<double> watch_ms, gamma_ms;
+  std::vector<std::optional<RunFigure>> strongest(candidates.size());
+  int frame = o.explore_frames;
+  // Face the table (head pan 0), then keep the head still: every window sees one view.
+  session.look(0.0);
+  for (int idle = 0; idle < 2;) {
+    session.step([&](const SimRecord& r) { ex.trajectory.push_back({r.time, ex.slam_from_head * r.frame->T_world_camera}); });
+    ++frame;
+    idle = session.idle() ? idle + 1 : 0;
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    std::vector<planning::ObjectEstimate> others;
+    for (std::size_t j = 0; j < estimates.size(); ++j) {
+      if (j != i) others.push_back(estimates[j]);
+    }
+    session.manipulate(estimates[i], others, /*allow_grasp=*/false);
+    fmt::print("manipulate {}: poke\n", estimates[i].name);
+    std::fflush(stdout);
+    cv::Mat1b baseline;
+    int idle_frames = 0, frames_in_window = 0;
+    double best_share = -1;
+    while (idle_frames < o.settle_frames && frames_in_window < o.max_manipulation_frames) {
+      session.step([&](const SimRecord& r) {
+        const auto t0 = Clock::now();
+        const SimFrame& f = *r.frame;
+        const Pose pose = ex.slam_from_head * f.T_world_camera;
+        slam->view_frame(f.depth_mm, f.rgba, pose);
+        const MotionSegmentation motion = watch.observe(*slam, *r.joints);
+        gamma_ms.push_back(watch.gpu_ms());
+        if (baseline.empty()) {
+          cv::dilate(motion.mask, baseline, cv::Mat(), {-1, -1}, 3);
+        }
+        cv::Mat1b fresh, not_baseline;
+        cv::bitwise_not(baseline, not_baseline);
+        cv::bitwise_and(motion.mask, not_baseline, fresh);
+        verdicts.observe(frame, fresh, pose, i);
+        const double share = verdicts.evidence()[i].max_share;
+        if (share >= best_share) {  // ties: the later frame (a rejected candidate after its poke)
+          best_share = share;
+          strongest[i] = RunFigure{bgr_of(f.rgba), fresh.clone(), motion, box_footprint(boxes[i], pose, k), frame};
+        }
+        ex.trajectory.push_back({r.time, pose});
+        watch_ms.push_back(ms_since(t0));
+        if (frames_in_window % 20 == 0) {
+          fmt::print("  frame {}: watch {:.0f} ms (Gamma {:.1f} ms on the GPU), render {:.0f} ms, motion regions {}\n",
+                     frame, watch_ms.back(), gamma_ms.back(), session.render_ms() / (frame + 1),
+                     motion.regions.size());
+          std::fflush(stdout);
+        }
+      });
+      ++frame;
+      ++frames_in_window;
+      idle_frames = session.idle() ? idle_frames + 1 : 0;
+    }
+    if (session.last_plan_failure()) {
+      outcome[i] = "unreachable: " + *session.last_plan_failure();
+    } else if (frames_in_window >= o.max_manipulation_frames) {
+      outcome[i] = "poke did not end";
+    } else {
+      outcome[i] = "poked";
+    }
+    const CandidateEvidence& e = verdicts.evidence()[i];
+    fmt::print("manipulate {}: {}; motion in {} of {} frames, max share {:.2f}\n", estimates[i].name, outcome[i],
+               e.frames_moving, e.frames_seen, e.max_share);
+    std::fflush(stdout);
+  }
+
+  // Verify and export.
+  nlohmann::json list = nlohmann::json::array();
+  int verified = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const CandidateEvidence& e = verdicts.evidence()[i];
+    const bool reached = outcome[i] == "poked";
+    const std::string verdict = !reached ? "unverified" : e.verified(verdicts.params()) ? "verified" : "rejected";
+    verified += verdict == "verified";
+    list.push_back({{"id", candidates[i].id},
+                    {"name", estimates[i].name},
+                    {"manipulation", outcome[i]},
+                    {"verdict", verdict},
+                    {"frames_seen", e.frames_seen},
+                    {"frames_moving", e.frames_moving},
+                    {"first_moving_frame", e.first_moving_frame},
+                    {"max_share", e.max_share},
+                    {"truth", truth_of(candidates[i], labels, ex.masks, scene)}});
+    if (strongest[i]) {
+      io::write_image_atomic(o.out / "figures" / fmt::format("verify_{}.png", estimates[i].name),
+                             draw_run_figure(*strongest[i], verdict));
+    }
+  }
+  io::write_text_atomic(o.out / "verification.json",
+                        nlohmann::json{{"candidates", list},
+                                       {"truth_note", "simulator ground truth, for evaluation; the run does not read it"}}
+                                .dump(1) + "\n");
+  nlohmann::json cand{{"frames", frame_ids}, {"support_plane", plane_json(*plane)}, {"candidates", nlohmann::json::array()}};
+  for (const auto& c : candidates) cand["candidates"].push_back(candidate_json(c, frame_ids));
+  io::write_text_atomic(o.out / "candidates.json", cand.dump(1) + "\n");
+  io::write_tum_trajectory(o.out / "trajectory.txt", ex.trajectory);
+  const Mesh mesh = marching_cubes(slam->volume().download(context));
+  io::write_glb(o.out / "scene.glb", mesh, "scene", 0);
+  io::write_ply(o.out / "scene.ply", mesh);
+  nlohmann::json metrics{{"explore_frames", o.explore_frames},
+                         {"tracking_failures", ex.tracking_failures},
+                         {"candidates", candidates.size()},
+                         {"verified", verified},
+                         {"seconds", {{"explore", explore_s}, {"discover", discover_s}}},
+                         {"ms", {{"explore_frame", summary_json(ex.frame_ms)},
+                                 {"watch_frame", summary_json(watch_ms)},
+                                 {"gamma_gpu", summary_json(gamma_ms)}}}};
+  io::write_text_atomic(o.out / "metrics.json", metrics.dump(2) + "\n");
+  fmt::print("verify: {} of {} candidates verified; wrote {}\n", verified, candidates.size(), o.out.string());
+}
+
+}  // namespace slamm

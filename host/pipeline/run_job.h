@@ -1,0 +1,39 @@
+// `slamm run`: the system of the paper end to end on the simulated robot (issue 6), as a state
+// machine: explore (pan the head over the table; E tracks and F fuses every frame into S_0)
+// -> discover (D on K of the exploration frames: candidates C') -> for each candidate,
+// manipulate (plan a poke from the candidate's estimated box among the other candidates,
+// execute it) and watch (Gamma on every frame: the live frame against S_0's virtual view, the
+// robot's links left out) -> verify (a candidate whose footprint moved is an object, one that
+// did not is rejected, one the robot cannot reach is reported) -> export.
+//
+// Writes
+//   OUT/trajectory.txt      the camera's poses (TUM format)
+//   OUT/scene.glb, .ply     S_0's mesh
+//   OUT/candidates.json     D's candidates (as `slamm discover` writes them) and the support plane
+//   OUT/verification.json   per candidate: what was done, the motion evidence, the verdict; with
+//                           the simulator's ground truth (`truth`) for evaluation only
+//   OUT/metrics.json        stage timings and counts
+//   OUT/figures/            discovery overlays, and per candidate the frame of its strongest
+//                           motion: live frame, motion regions, Gamma's contours, its footprint
+// Learning the verified objects' models (G, L, H, E, F per object) and their export follow.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+namespace slamm {
+
+struct RunOptions {
+  std::optional<std::filesystem::path> scene;  // default: the embedded table-top scene
+  std::filesystem::path out;
+  int explore_frames = 120;    // the head pans over the table for this many frames (20 per second)
+  int discovery_frames = 10;   // K, spread evenly over the exploration
+  int resolution = 256;        // S_0's voxels per side
+  int settle_frames = 20;      // frames watched after a manipulation ends (the object comes to rest)
+  int max_manipulation_frames = 600;  // a manipulation still running after this is stopped
+};
+
+// Throws InputError / SceneError on bad input, std::runtime_error when a stage cannot go on.
+void run_loop(const RunOptions& options);
+
+}  // namespace slamm

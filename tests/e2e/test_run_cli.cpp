@@ -1,0 +1,45 @@
+// `slamm run` end to end on the default simulated scene: explore, discover, poke every
+// candidate, verify by motion. Judged against the simulator's ground truth (the `truth` field the
+// run writes for evaluation): every real object is verified, the paper sheet is rejected, and
+// nothing else is reported as an object.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "tests/support/cli.h"
+#include "tests/support/temp_dir.h"
+
+namespace slamm {
+namespace {
+
+using test::read_json;
+using test::run_slamm;
+using test::TempDir;
+
+TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheet) {
+  const TempDir out;
+  const auto r = run_slamm("run --out '" + out.path().string() + "' --explore-frames 60");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto v = read_json(out.path() / "verification.json");
+  std::set<std::string> verified, rejected;
+  for (const auto& c : v["candidates"]) {
+    const std::string truth = c["truth"], verdict = c["verdict"];
+    if (verdict == "verified") verified.insert(truth);
+    if (verdict == "rejected") rejected.insert(truth);
+    EXPECT_NE(truth, "background") << "candidate " << c["name"] << " is table or floor";
+  }
+  const std::set<std::string> objects{"gray_box", "tape_dispenser", "yellow_button",
+                                      "green_android", "blue_box", "yellow_figure"};
+  EXPECT_EQ(verified, objects) << r.out;
+  EXPECT_TRUE(rejected.contains("white_paper")) << r.out;
+  for (const char* f : {"scene.glb", "scene.ply", "trajectory.txt", "candidates.json", "metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out.path() / f)) << f;
+  }
+  const auto m = read_json(out.path() / "metrics.json");
+  EXPECT_EQ(m["tracking_failures"], 0);
+  EXPECT_TRUE(std::filesystem::exists(out.path() / "figures" / "discovery_000000.png"));
+}
+
+}  // namespace
+}  // namespace slamm
