@@ -66,6 +66,7 @@ slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.
 find_program(NODE node)
 slamm_test(test_cli "e2e" e2e/test_cli.cpp)
+slamm_test(test_bench_cli "e2e,slow" e2e/test_bench_cli.cpp)
 slamm_test(test_fuse_cli "e2e" e2e/test_fuse_cli.cpp)
 slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 # The whole loop on the default scene: minutes of simulated exploring and poking.

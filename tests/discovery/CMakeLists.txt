@@ -12,8 +12,9 @@ slamm_test(test_segmentation_units "unit" test_segmentation_units.cpp)
 slamm_test(test_spectral_superpixels "unit" test_spectral_superpixels.cpp)
 slamm_test(test_gbh "unit" test_gbh.cpp)
 slamm_test(test_discover_cli "e2e" test_discover_cli.cpp)
-# Issue 5's figures on the default scene (sim explore of 10 frames, discover with defaults).
-slamm_test(test_discover_targets "e2e" test_discover_targets.cpp)
+# Issue 5's figures on the default scene (sim explore of 10 frames, discover with defaults);
+# slow: 4 minutes under the sanitizers.
+slamm_test(test_discover_targets "e2e,slow" test_discover_targets.cpp)
 foreach(t test_discovery_candidates test_discovery_metrics test_fh_segmentation test_discovery_input
           test_segmentation_units test_spectral_superpixels test_gbh test_discover_cli test_discover_targets)
   target_link_libraries(${t} PRIVATE slamm_discovery slamm_discovery_test_scenes)

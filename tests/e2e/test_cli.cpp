@@ -131,28 +131,6 @@ TEST(Cli, EmptyFolderIsNamed) {
                         "no frame-NNNNNN.depth.png");
 }
 
-TEST(Cli, BenchReportsEveryOperator) {
-  const TempDir out;
-  const auto json_path = out.path() / "bench.json";
-  const auto r = run_slamm("bench --runs 20 --warmup 1 --resolutions 64 --json '" + json_path.string() + "'");
-  ASSERT_EQ(r.status, 0) << r.err;
-  std::ifstream in(json_path);
-  const auto report = nlohmann::json::parse(in);
-  EXPECT_EQ(report["runs"], 20);
-  EXPECT_EQ(report["width"], 640);
-  for (const char* op : {"depth_to_metres", "bilateral", "intensity", "pyramid_down", "vertex_map", "normal_map",
-                         "preprocess_total", "integrate_cull_64", "integrate_64", "raycast_64", "raycast_64_every_brick",
-                         "raycast_64_3_levels", "track_iteration_L0_64"}) {
-    ASSERT_TRUE(report["operators"].contains(op)) << op;
-    const auto& s = report["operators"][op];
-    EXPECT_EQ(s["count"], 20) << op;
-    EXPECT_GT(s["median_ms"].get<double>(), 0.0) << op;
-    EXPECT_LE(s["min_ms"].get<double>(), s["median_ms"].get<double>()) << op;
-    EXPECT_LE(s["median_ms"].get<double>(), s["max_ms"].get<double>()) << op;
-    EXPECT_NE(r.out.find(op), std::string::npos) << "printed table lacks " << op;
-  }
-}
-
 TEST(Cli, BenchRefusesTooFewRuns) {
   const auto r = run_slamm("bench --runs 5");
   EXPECT_NE(r.status, 0);
