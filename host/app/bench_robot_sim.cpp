@@ -6,6 +6,7 @@
 
 #include "host/discovery/fh_segmentation.h"
 #include "host/discovery/spectral_superpixels.h"
+#include "host/pipeline/discovery_input.h"
 #include "host/pipeline/sim_bench.h"
 #include "host/sim/render_world.h"
 #include "host/sim/scene_renderer.h"
@@ -50,18 +51,7 @@ void bench_discovery(engine::Context& context, int frames, nlohmann::json& repor
     state.frame_index = static_cast<std::uint32_t>(t);
     const SimFrame f = renderer.render(state);
     video.K = f.intrinsics;
-    discovery::DiscoveryFrame d;
-    d.bgr.create(f.rgba.height, f.rgba.width);
-    d.depth.create(f.depth.height, f.depth.width);
-    for (int y = 0; y < f.rgba.height; ++y)
-      for (int x = 0; x < f.rgba.width; ++x) {
-        const std::uint32_t c = f.rgba.at(x, y);
-        d.bgr(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
-                                static_cast<std::uint8_t>(c));
-        d.depth(y, x) = f.depth.at(x, y);
-      }
-    d.T_wc = f.T_world_camera;
-    video.frames.push_back(std::move(d));
+    video.frames.push_back(discovery_frame(f, f.T_world_camera));
   }
   using Clock = std::chrono::steady_clock;
   discovery::SpectralTimings st;

@@ -53,4 +53,16 @@ void write_image_atomic(const std::filesystem::path& path, const cv::Mat& image)
   });
 }
 
+cv::Mat3b bgr_from_rgba(const Image<std::uint32_t>& rgba) {
+  cv::Mat3b bgr(rgba.height, rgba.width);
+  for (int y = 0; y < rgba.height; ++y) {
+    for (int x = 0; x < rgba.width; ++x) {
+      const std::uint32_t c = rgba.at(x, y);
+      bgr(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
+                            static_cast<std::uint8_t>(c));
+    }
+  }
+  return bgr;
+}
+
 }  // namespace slamm::io

@@ -30,18 +30,18 @@ void check_range(const io::RgbdDataset& dataset, const FrameRange& r) {
 discovery::DiscoveryFrame to_discovery_frame(const io::RgbdFrame& f, double depth_scale) {
   discovery::DiscoveryFrame d;
   d.depth.create(f.depth.height, f.depth.width);
-  d.bgr.create(f.rgba.height, f.rgba.width);
   for (int y = 0; y < f.depth.height; ++y)
-    for (int x = 0; x < f.depth.width; ++x) {
-      d.depth(y, x) = static_cast<float>(f.depth.at(x, y) * depth_scale);
-      const std::uint32_t c = f.rgba.at(x, y);  // R in the low byte
-      d.bgr(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
-                              static_cast<std::uint8_t>(c));
-    }
+    for (int x = 0; x < f.depth.width; ++x) d.depth(y, x) = static_cast<float>(f.depth.at(x, y) * depth_scale);
+  d.bgr = io::bgr_from_rgba(f.rgba);
   return d;
 }
 
 }  // namespace
+
+discovery::DiscoveryFrame discovery_frame(const SimFrame& frame, const Pose& T_wc) {
+  const cv::Mat1f depth(frame.depth.height, frame.depth.width, const_cast<float*>(frame.depth.pixels.data()));
+  return {io::bgr_from_rgba(frame.rgba), depth.clone(), T_wc};
+}
 
 std::filesystem::path mask_path(const io::RgbdDataset& dataset, const std::string& frame_id) {
   return dataset.path() / ("frame-" + frame_id + ".mask.png");

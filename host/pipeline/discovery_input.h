@@ -11,6 +11,7 @@
 #include "host/discovery/ground_truth.h"
 #include "host/discovery/video_segmentation.h"
 #include "host/io/rgbd_dataset.h"
+#include "host/sim/scene_renderer.h"
 
 namespace slamm {
 
@@ -34,6 +35,10 @@ struct DiscoveryInput {
 // Throws InputError naming the data set when the range is empty or runs past its end, and the
 // file when a frame or mask cannot be read.
 DiscoveryInput load_discovery_input(const io::RgbdDataset& dataset, const FrameRange& range);
+
+// A simulated camera frame as discovery's input, at the camera pose T_wc (the simulator's, or
+// the scene SLAM's estimate).
+discovery::DiscoveryFrame discovery_frame(const SimFrame& frame, const Pose& T_wc);
 
 // Where the simulator puts frame `id`'s mask: DIR/frame-<id>.mask.png.
 std::filesystem::path mask_path(const io::RgbdDataset& dataset, const std::string& frame_id);

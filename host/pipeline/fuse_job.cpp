@@ -23,16 +23,9 @@
 #include "host/slam/scene_slam.h"
 #include "host/slam/trajectory_metrics.h"
 #include "host/slam/volume_fit.h"
+#include "host/pipeline/summary_json.h"
 
 namespace slamm {
-namespace {
-
-nlohmann::json summary_json(const std::vector<double>& values) {
-  const Summary s = summarize(values);
-  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max}};
-}
-
-}  // namespace
 
 void run_fuse(const FuseOptions& o) {
   const auto dataset = io::open_dataset(o.dataset, o.format, o.depth_scale);

@@ -13,6 +13,7 @@
 #include "engine/context.h"
 #include "host/core/input_error.h"
 #include "host/core/stats.h"
+#include "host/pipeline/summary_json.h"
 #include "host/discovery/candidates.h"
 #include "host/discovery/overlay.h"
 #include "host/discovery/spectral_superpixels.h"
@@ -24,6 +25,7 @@
 #include "host/io/trajectory_io.h"
 #include "host/mesh/marching_cubes.h"
 #include "host/pipeline/candidate_box.h"
+#include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
 #include "host/pipeline/motion_watch.h"
 #include "host/pipeline/run_figures.h"
@@ -42,28 +44,6 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 
 // The table is within 2 m of the head camera; the floor and the room behind it are not S_0's business.
 constexpr double kSceneDepth = 2.0;
-
-nlohmann::json summary_json(const std::vector<double>& values) {
-  if (values.empty()) return nullptr;
-  const Summary s = summarize(values);
-  return {{"median", s.median}, {"mean", s.mean}, {"max", s.max}};
-}
-
-cv::Mat3b bgr_of(const Image<std::uint32_t>& rgba) {
-  cv::Mat3b bgr(rgba.height, rgba.width);
-  for (int y = 0; y < rgba.height; ++y) {
-    for (int x = 0; x < rgba.width; ++x) {
-      const std::uint32_t c = rgba.at(x, y);
-      bgr(y, x) = cv::Vec3b(static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8),
-                            static_cast<std::uint8_t>(c));
-    }
-  }
-  return bgr;
-}
-
-cv::Mat1f depth_of(const Image<float>& depth) {
-  return cv::Mat1f(depth.height, depth.width, const_cast<float*>(depth.pixels.data())).clone();
-}
 
 // Evaluation only (the run never reads it): the scene item that most of a candidate's pixels
 // show in the simulator's instance masks of the discovery frames.
@@ -139,7 +119,7 @@ void run_loop(const RunOptions& o) {
       ex.frame_ms.push_back(report.frame_ms);
       ex.slam_from_head = report.world_from_camera * f.T_world_camera.inverse();
       if (i % stride == 0 && static_cast<int>(ex.video.frames.size()) < o.discovery_frames) {
-        ex.video.frames.push_back({bgr_of(f.rgba), depth_of(f.depth), report.world_from_camera});
+        ex.video.frames.push_back(discovery_frame(f, report.world_from_camera));
         ex.masks.push_back(f.mask);
       }
     });
@@ -162,7 +142,11 @@ void run_loop(const RunOptions& o) {
     pixel_counts.push_back(c.pixel_count);
   }
   std::vector<discovery::Candidate> candidates;
-  for (const std::size_t i : distinct_candidates(segment_boxes, pixel_counts)) candidates.push_back(segments[i]);
+  std::vector<OrientedBox> boxes;
+  for (const std::size_t i : distinct_candidates(segment_boxes, pixel_counts)) {
+    candidates.push_back(segments[i]);
+    boxes.push_back(segment_boxes[i]);
+  }
   const double discover_s = ms_since(discover_start) / 1000;
   fmt::print("discover: {} candidates ({} segments) in {:.1f} s\n", candidates.size(), segments.size(), discover_s);
   std::vector<std::string> frame_ids;
@@ -172,10 +156,8 @@ void run_loop(const RunOptions& o) {
                            discovery::draw_overlay(ex.video.frames[t].bgr, labels[t], candidates, t));
   }
 
-  std::vector<OrientedBox> boxes;
   std::vector<planning::ObjectEstimate> estimates;
   for (const auto& c : candidates) {
-    boxes.push_back(candidate_box(c, *plane));
     estimates.push_back(candidate_estimate(c, *plane, fmt::format("candidate_{:02d}", c.id)));
   }
   CandidateVerdicts verdicts(boxes, k);
@@ -224,7 +206,7 @@ void run_loop(const RunOptions& o) {
         const double share = verdicts.evidence()[i].max_share;
         if (share >= best_share) {  // ties: the later frame (a rejected candidate after its poke)
           best_share = share;
-          strongest[i] = RunFigure{bgr_of(f.rgba), fresh.clone(), motion, box_footprint(boxes[i], pose, k), frame};
+          strongest[i] = RunFigure{io::bgr_from_rgba(f.rgba), fresh.clone(), motion, box_footprint(boxes[i], pose, k), frame};
         }
         ex.trajectory.push_back({r.time, pose});
         watch_ms.push_back(ms_since(t0));
