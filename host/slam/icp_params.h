@@ -22,6 +22,10 @@ struct IcpParams {
   float sigma_intensity = 0.1f;      // intensity units: scale of photometric residuals
   float photometric_weight = 0.1f;   // ElasticFusion's ~10:1 geometric to photometric
   float huber = 1.0f;                // on scaled residuals
+  // Levenberg term: J^T J + damping * inliers * I. 0 for the scene (its geometry constrains
+  // every direction, and the conditioning rule below reports when it does not); objects use a
+  // little, so that a direction no term sees (a plain cylinder about its axis) stays put.
+  double damping = 0;
   // Failure rules: reported instead of a pose.
   double min_inlier_ratio = 0.1;     // level-0 inliers / level-0 pixels
   int min_inliers = 100;

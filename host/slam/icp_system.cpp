@@ -23,8 +23,9 @@ void IcpSystem::add_partials(std::span<const float> rows) {
   }
 }
 
-std::optional<Vector6d> IcpSystem::solve() const {
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(jtj);
+std::optional<Vector6d> IcpSystem::solve(double damping) const {
+  const Eigen::Matrix<double, 6, 6> a = jtj + damping * inliers * Eigen::Matrix<double, 6, 6>::Identity();
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(a);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;
   Vector6d xi = ldlt.solve(-jtr);
   if (!xi.allFinite()) return std::nullopt;

@@ -20,8 +20,9 @@ struct IcpSystem {
 
   // Adds rows of SLAMM_ICP_TERMS floats (upper triangle of J^T J, J^T r, error, count).
   void add_partials(std::span<const float> rows);
-  // The Gauss-Newton step xi (T <- exp(xi) T), or nothing when the system is singular.
-  std::optional<Vector6d> solve() const;
+  // The Gauss-Newton step xi (T <- exp(xi) T) of (J^T J + damping * inliers * I) xi = -J^T r,
+  // or nothing when that system is singular.
+  std::optional<Vector6d> solve(double damping = 0) const;
   // Smallest eigenvalue of J^T J per inlier: how well the geometry constrains all six DOF.
   double min_eigenvalue_per_inlier() const;
 };

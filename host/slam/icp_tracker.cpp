@@ -70,7 +70,7 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
         result.failure = fmt::format("too few inliers ({:.0f}) at level {}", system.inliers, level);
         return result;
       }
-      const auto xi = system.solve();
+      const auto xi = system.solve(params_.damping);
       if (!xi) {
         result.failure = fmt::format("singular normal equations at level {}", level);
         return result;

@@ -27,6 +27,7 @@ add_library(slamm_sim STATIC
   scene_fields.cpp
   scene_parser.cpp
   shape_geometry.cpp
+  shape_sdf.cpp
   table_workspace.cpp
   ${default_scene_cpp})
 target_include_directories(slamm_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -143,3 +143,33 @@ TEST_F(IcpGpu, ReportsFailureInsteadOfAPose) {
 
 }  // namespace
 }  // namespace slamm
+
+namespace slamm {
+namespace {
+
+// The Levenberg term leaves a direction the data do not see where it was and solves the others:
+// J^T J of rank 5 (no information on the last rotation, a plain cylinder turning about its
+// axis) is singular; damped, the step is the rank-5 least-squares step, 0 in the unseen one.
+TEST(IcpSystemSolve, DampingLeavesAnUnseenDirectionAlone) {
+  std::mt19937 rng(test::fresh_seed());
+  std::normal_distribution<double> g(0.0, 1.0);
+  Eigen::Matrix<double, 40, 6> j;
+  for (int r = 0; r < j.rows(); ++r) {
+    for (int c = 0; c < 6; ++c) j(r, c) = 100 * g(rng);
+  }
+  j.col(5).setZero();
+  Vector6d truth;
+  for (int c = 0; c < 6; ++c) truth(c) = 0.01 * g(rng);
+  truth(5) = 0;
+  IcpSystem system;
+  system.jtj = j.transpose() * j;
+  system.jtr = -system.jtj * truth;
+  system.inliers = static_cast<double>(j.rows());
+  const auto xi = system.solve(0.05);
+  ASSERT_TRUE(xi.has_value());
+  EXPECT_EQ((*xi)(5), 0.0);
+  EXPECT_LT((*xi - truth).norm(), 1e-3 * truth.norm());
+}
+
+}  // namespace
+}  // namespace slamm

@@ -2,11 +2,13 @@
 // closed-form answers on fresh random placements, volumes and support points.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "robot/sim/shape_geometry.h"
+#include "robot/sim/shape_sdf.h"
 #include "tests/support/random.h"
 
 namespace slamm::sim {
@@ -115,6 +117,45 @@ TEST(ShapeGeometry, VolumesAndSupportPoints) {
               1e-12);
   EXPECT_NEAR(support_point(capsule(0.02, 0.1), Pose::Identity(), Eigen::Vector3d::UnitZ()).z(),
               0.05, 1e-12);
+}
+
+// Outside a shape its signed distance is the closed-form distance; inside it is negative, and
+// |d| is the radius of the largest ball about the point that stays inside (sampled directions).
+TEST(ShapeGeometry, SignedDistanceOfEachPrimitive) {
+  std::mt19937 rng(test::fresh_seed());
+  std::uniform_real_distribution<double> size(0.01, 0.1), u(-0.08, 0.08);
+  std::normal_distribution<double> g(0, 1);
+  int inside = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::array<Shape, 4> shapes{box(size(rng), size(rng), size(rng)), cylinder(size(rng), size(rng)),
+                                      sphere(size(rng)), capsule(size(rng) / 2, 0.12)};
+    const Shape& s = shapes[static_cast<std::size_t>(trial % 4)];
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    const double d = signed_distance(s, p);
+    const double outside = distance_to(s, Pose::Identity(), p);
+    if (outside > 0) {
+      EXPECT_NEAR(d, outside, 1e-12) << trial;
+      continue;
+    }
+    ++inside;
+    ASSERT_LT(d, 0) << trial;
+    bool pokes_out = false;
+    for (int k = 0; k < 2000; ++k) {
+      const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      EXPECT_EQ(distance_to(s, Pose::Identity(), p - 0.99 * d * dir), 0.0) << trial;
+      pokes_out |= distance_to(s, Pose::Identity(), p - 1.05 * d * dir) > 0;
+    }
+    EXPECT_TRUE(pokes_out) << trial;
+  }
+  EXPECT_GT(inside, 20);
+  // An object is the union of its parts: a point inside either part is inside the object.
+  SceneObject o;
+  o.parts = {Part{box(0.1, 0.1, 0.1), Pose::Identity(), {}}, Part{sphere(0.05), Pose::Identity(), {}}};
+  o.parts[1].T_object_part.translation() = Eigen::Vector3d(0.1, 0, 0);
+  Pose T = Pose::Identity();
+  T.translation() = Eigen::Vector3d(1, 2, 3);
+  EXPECT_NEAR(signed_distance(o, T, Eigen::Vector3d(1.14, 2, 3)), -0.01, 1e-12);
+  EXPECT_NEAR(signed_distance(o, T, Eigen::Vector3d(1, 2, 3.07)), 0.02, 1e-12);
 }
 
 TEST(ShapeGeometry, TableBoxesStandOnTheFloorUnderTheTop) {
