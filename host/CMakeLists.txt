@@ -21,6 +21,9 @@ add_library(slamm_host STATIC
   objects/level_set_params.cpp
   objects/level_set_reference.cpp
   objects/mask_image.cpp
+  objects/object_learner.cpp
+  objects/object_model.cpp
+  objects/object_pixels.cpp
   objects/signed_distance.cpp
   objects/tracking_domain.cpp
   pipeline/candidate_box.cpp

@@ -1,0 +1,80 @@
+// Learning one verified object's 3D model over a run (paper section III-C, issue 6): the model
+// is seeded from discovery's frames (the candidate's segment, where the object stood still and
+// the camera's poses came from the scene's SLAM), then every live frame while the robot moves
+// it is tracked and fused: the model's predicted silhouette, inflated by what the object can
+// move in a frame, bounds its pixels; the support plane and the robot's links are cut away.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "engine/context.h"
+#include "host/core/image.h"
+#include "host/core/intrinsics.h"
+#include "host/core/pose.h"
+#include "host/discovery/support_plane.h"
+#include "host/objects/object_model.h"
+#include "host/objects/object_pixels.h"
+#include "host/verify/candidate_footprint.h"
+
+namespace slamm::objects {
+
+// One frame of the scene as the learner reads it.
+struct LearnerFrame {
+  const Image<std::uint16_t>* depth = nullptr;  // raw, config.preprocess.depth_scale units
+  const Image<std::uint32_t>* rgba = nullptr;
+  Pose world_from_camera = Pose::Identity();
+};
+
+struct ObjectLearnerConfig {
+  ObjectModelConfig model;
+  ObjectPixelParams pixels;
+  int inflate_px = 12;      // the silhouette's margin: ~2 cm at 1 m, what an object slides in a frame
+  int robot_margin_px = 6;  // beyond the self-mask's own dilation: a finger touching the object
+  // Re-acquisition: once the object is lost (the hand hid it while pushing it away), it is
+  // looked for this far around its last silhouette, among the pixels that moved.
+  int search_px = 90;       // ~15 cm at 1 m
+};
+
+class ObjectLearner {
+ public:
+  ObjectLearner(engine::Context& context, const Intrinsics& intrinsics, const OrientedBox& box,
+                const discovery::SupportPlane& plane, const ObjectLearnerConfig& config = {});
+
+  // Fuses the discovery frames where `labels[t] == label` (the candidate's segment): returns how
+  // many frames contributed.
+  int seed(const std::vector<LearnerFrame>& frames, const std::vector<cv::Mat1i>& labels, int label);
+
+  // Tracks and fuses one live frame; `robot` is the self-mask (non-zero = robot; may be
+  // empty); `moved` (255 = the scene changed there, Gamma's motion; may be empty) is where a
+  // lost object is looked for.
+  ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
+                            const cv::Mat1b& moved = {});
+
+  const ObjectModel& model() const noexcept { return model_; }
+  int frames_tracked() const noexcept { return frames_tracked_; }
+  int reacquisitions() const noexcept { return reacquisitions_; }
+  int frames_lost() const noexcept { return frames_lost_; }
+  const cv::Mat1b& last_mask() const noexcept { return last_mask_; }  // 255 = the object's pixels
+  // Why frames were lost, and how often (the failure's text with its digits as '#').
+  const std::map<std::string, int>& lost_reasons() const noexcept { return lost_reasons_; }
+
+ private:
+  const Intrinsics intrinsics_;
+  discovery::SupportPlane plane_;
+  ObjectLearnerConfig config_;
+  ObjectModel model_;
+  cv::Mat1b last_mask_;
+  // Re-acquires a lost object: the object pixels of the wide search region, and the model
+  // moved so that its predicted surface's centroid meets theirs. False when nothing is there.
+  bool reacquire(const LearnerFrame& frame, const cv::Mat1b& silhouette, const Eigen::Vector3d& centroid,
+                 const Image<std::uint32_t>& exclude, const cv::Mat1b& moved);
+
+  int frames_tracked_ = 0, frames_lost_ = 0, lost_streak_ = 0, reacquisitions_ = 0;
+  std::map<std::string, int> lost_reasons_;
+};
+
+}  // namespace slamm::objects

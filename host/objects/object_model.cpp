@@ -1,0 +1,180 @@
+#include "host/objects/object_model.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "host/core/gpu_image.h"
+#include "host/objects/object_pixels.h"
+
+namespace slamm::objects {
+namespace {
+
+double device_ms(const engine::Stream& s) {
+  double ms = 0;
+  for (const auto& t : s.timings()) ms += t.ms;
+  return ms;
+}
+
+}  // namespace
+
+IcpParams ObjectModelConfig::object_icp_params() {
+  IcpParams p;
+  p.max_distance = {0.02f, 0.04f, 0.06f};  // an object moves millimetres per frame, and its neighbours are near
+  p.min_inlier_ratio = 0;                  // judged on the object's own pixels (min_inlier_share)
+  // Checked at every level: at level 2 a 1200-pixel object has 75 pixels. What share of the
+  // object's pixels must agree is ObjectModelConfig::min_inlier_share's rule, at level 0.
+  p.min_inliers = 20;
+  p.iterations = {20, 8, 6};
+  p.converged_step = {5e-6, 2e-5, 5e-5};
+  // A cylinder turning about its axis, a sphere about any: the geometry cannot see it, and
+  // neither can the photometric term on a plain colour. Damping leaves such a direction where
+  // it was instead of failing the whole frame; the directions the data constrain converge as
+  // before (the damping is a thousandth of their curvature).
+  p.damping = 0.05;
+  p.min_eigenvalue = 0;
+  p.max_translation = 0.05;  // per frame: 1 m/s at 20 Hz
+  p.max_rotation_deg = 20;
+  return p;
+}
+
+TsdfVolumeConfig object_volume(const OrientedBox& box, const ObjectModelConfig& config) {
+  const double side = box.extents.maxCoeff() + 2 * config.margin;
+  const int n = 8 * static_cast<int>(std::ceil(side / config.voxel / 8));
+  if (n > config.max_resolution) {
+    throw std::invalid_argument(fmt::format("object model: a box of {:.2f} m needs {} voxels per side, more than {}",
+                                            box.extents.maxCoeff(), n, config.max_resolution));
+  }
+  TsdfVolumeConfig v;
+  v.resolution = n;
+  v.side = n * config.voxel;
+  Pose corner = Pose::Identity();
+  corner.linear() = box.axes;
+  corner.translation() = box.centre - box.axes * Eigen::Vector3d::Constant(v.side / 2);
+  v.world_from_volume = corner;
+  return v;
+}
+
+ObjectModel::ObjectModel(engine::Context& context, const Intrinsics& intrinsics, const OrientedBox& box,
+                         const ObjectModelConfig& config)
+    : context_(context),
+      config_(config),
+      intrinsics_(intrinsics),
+      preprocessor_(context, intrinsics, config.preprocess),
+      volume_(context, object_volume(box, config)),
+      integrator_(context, intrinsics),
+      raycaster_(context),
+      tracker_(context, intrinsics, config.icp),
+      reference_(context, intrinsics, config.preprocess),
+      stream_(context) {
+  stream_.begin();
+  volume_.clear(stream_);
+  stream_.submit_and_wait();
+}
+
+void ObjectModel::shift(const Eigen::Vector3d& t) {
+  world_from_object_ = Eigen::Translation3d(t) * world_from_object_;
+  predicted_ = false;
+}
+
+ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
+  if (frames_fused_ == 0) return {};
+  predicted_object_from_camera_ = world_from_object_.inverse() * world_from_camera;
+  stream_.begin();
+  reference_.record(stream_, raycaster_, volume_, predicted_object_from_camera_);
+  stream_.submit_and_wait();
+  predicted_ = true;
+  const Image<float> depth =
+      download_image<float>(context_, reference_.level0().depth, intrinsics_.width, intrinsics_.height);
+  Prediction p;
+  p.silhouette = cv::Mat1b(depth.height, depth.width, std::uint8_t{0});
+  const Intrinsics& k = intrinsics_;
+  double n = 0;
+  for (int y = 0; y < depth.height; ++y) {
+    for (int x = 0; x < depth.width; ++x) {
+      const double z = depth.at(x, y);
+      if (!(z > 0)) continue;
+      p.silhouette(y, x) = 255;
+      p.centroid += Eigen::Vector3d((x - static_cast<double>(k.cx)) / static_cast<double>(k.fx) * z,
+                                    (y - static_cast<double>(k.cy)) / static_cast<double>(k.fy) * z, z);
+      ++n;
+    }
+  }
+  if (n > 0) p.centroid /= n;
+  return p;
+}
+
+Image<float> ObjectModel::predicted_gray() const {
+  return download_image<float>(context_, reference_.level0().gray, intrinsics_.width, intrinsics_.height);
+}
+
+ObjectFrameReport ObjectModel::upload(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                      const cv::Mat1b& mask) {
+  ObjectFrameReport report;
+  report.pixels = cv::countNonZero(mask);
+  if (report.pixels < config_.min_pixels) {
+    report.failure = fmt::format("{} object pixels (fewer than {})", report.pixels, config_.min_pixels);
+    return report;
+  }
+  preprocessor_.upload(masked_depth(depth, mask), rgba);
+  stream_.begin();
+  preprocessor_.record(stream_);
+  stream_.submit_and_wait();
+  report.gpu_ms = device_ms(stream_);
+  return report;
+}
+
+void ObjectModel::record_fusion(const Pose& object_from_camera) {
+  stream_.begin();
+  integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal,
+                     preprocessor_.rgba(), nullptr, object_from_camera);
+  stream_.submit_and_wait();
+  ++frames_fused_;
+  predicted_ = false;  // the model changed: the next track needs a fresh prediction
+}
+
+ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                    const cv::Mat1b& mask, const Pose& world_from_camera) {
+  ObjectFrameReport report = upload(depth, rgba, mask);
+  if (!report.failure.empty()) return report;
+  record_fusion(world_from_object_.inverse() * world_from_camera);
+  report.gpu_ms += device_ms(stream_);
+  report.fused = true;
+  return report;
+}
+
+ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                              const cv::Mat1b& mask, const Pose& world_from_camera) {
+  if (!predicted_) throw std::logic_error("ObjectModel::track_and_fuse needs predict() at the frame's pose first");
+  ObjectFrameReport report = upload(depth, rgba, mask);
+  if (!report.failure.empty()) return report;
+  TrackingPyramid live;
+  for (std::size_t l = 0; l < 3; ++l) {
+    const auto& level = preprocessor_.level(static_cast<int>(l));
+    live[l] = {&level.vertex, &level.normal, &level.intensity, level.intrinsics};
+  }
+  // The camera stands still in the world; the object moves: E estimates the camera in the
+  // object's frame, from the prediction (where the object was in the last frame).
+  const TrackResult r = tracker_.track(stream_, live, reference_.tracking(), predicted_object_from_camera_,
+                                       predicted_object_from_camera_);
+  report.gpu_ms += r.gpu_ms;
+  report.inlier_share = r.inlier_ratio * intrinsics_.width * intrinsics_.height / report.pixels;
+  if (!r.ok) {
+    report.failure = r.failure;
+    return report;
+  }
+  if (report.inlier_share < config_.min_inlier_share) {
+    report.failure = fmt::format("only {:.0f} % of the object's pixels are inliers", 100 * report.inlier_share);
+    return report;
+  }
+  report.tracked = true;
+  world_from_object_ = orthonormalized(world_from_camera * r.world_from_live.inverse());
+  record_fusion(r.world_from_live);
+  report.gpu_ms += device_ms(stream_);
+  report.fused = true;
+  return report;
+}
+
+}  // namespace slamm::objects

@@ -1,0 +1,117 @@
+// The 3D half of a verified object's model (paper section III-C): its own TSDF S_i, the pose
+// T_wi of its frame in the world, and E, F and Upsilon run on the object's pixels only. The
+// object's frame is the world frame at the moment the model was made (the object then stood
+// where discovery saw it), so the model's voxels are placed by a fixed object-from-volume pose
+// and its motion lives in T_wi alone. Per frame (the camera pose known from the scene):
+//
+//   cv::Mat1b silhouette = model.predict(world_from_camera);  // Upsilon at the predicted pose
+//   mask = objects::object_pixels(depth, ..., inflate(silhouette), robot, ...);
+//   model.track_and_fuse(depth, rgba, mask, world_from_camera);   // E on the masked pixels, then F
+//
+// The masked pixels are the frame with every other pixel's depth set to "no reading", run
+// through the object's own preprocessor: the pyramid, the tracker and fusion then see nothing
+// but the object, with no mask plumbing in any shader.
+#pragma once
+
+#include <cstdint>
+#include <opencv2/core/mat.hpp>
+#include <string>
+
+#include "engine/context.h"
+#include "engine/stream.h"
+#include "host/core/image.h"
+#include "host/core/intrinsics.h"
+#include "host/core/pose.h"
+#include "host/core/tsdf_grid.h"
+#include "host/slam/icp_tracker.h"
+#include "host/slam/preprocessor.h"
+#include "host/slam/raycaster.h"
+#include "host/slam/reference_pyramid.h"
+#include "host/slam/tsdf_integrator.h"
+#include "host/slam/tsdf_volume.h"
+#include "host/verify/candidate_footprint.h"
+
+namespace slamm::objects {
+
+struct ObjectModelConfig {
+  double voxel = 0.002;      // metres (issue 6: at most 2 mm for table-top objects)
+  double margin = 0.03;      // metres around the discovered box: its extents are only estimates
+  int max_resolution = 256;  // voxels per side (0.5 m at 2 mm)
+  int min_pixels = 150;      // a frame with fewer object pixels is neither tracked nor fused
+  // Share of the masked pixels that must be ICP inliers at level 0 (the scene's rule, a share
+  // of the whole image, means nothing for an object of 2 % of it).
+  double min_inlier_share = 0.3;
+  IcpParams icp = object_icp_params();
+  PreprocessParams preprocess;
+
+  static IcpParams object_icp_params();
+};
+
+struct ObjectFrameReport {
+  bool tracked = false;
+  bool fused = false;
+  std::string failure;  // why not tracked (or not fused)
+  int pixels = 0;       // masked pixels of the frame
+  double inlier_share = 0;
+  double gpu_ms = 0;    // preprocess + track + integrate of this frame (device time)
+};
+
+class ObjectModel {
+ public:
+  // A model for the object discovered in `box` (world frame): a cube of voxels of config.voxel
+  // around it, aligned with the box's axes. Throws std::invalid_argument when the box needs
+  // more than config.max_resolution voxels per side.
+  ObjectModel(engine::Context& context, const Intrinsics& intrinsics, const OrientedBox& box,
+              const ObjectModelConfig& config = {});
+
+  // Upsilon at T_wi^-1 * world_from_camera: the model's silhouette (255 where a ray hit it)
+  // and the centroid of the surface it shows (camera frame), kept as the reference of the next
+  // track_and_fuse at the same camera pose. The silhouette is empty before anything was fused.
+  struct Prediction {
+    cv::Mat1b silhouette;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  };
+  Prediction predict(const Pose& world_from_camera);
+  // Moves T_wi by a world translation (re-acquiring an object that was lost: the next
+  // predict() looks for it there).
+  void shift(const Eigen::Vector3d& world_translation);
+  // F at a known object pose (the object still where the model's frame was set: discovery's
+  // frames, before anything touched it).
+  ObjectFrameReport fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                         const cv::Mat1b& mask, const Pose& world_from_camera);
+  // E against the last predict() (which must have been at this camera pose), then F at the
+  // tracked pose; T_wi follows the estimate. A failed track fuses nothing and keeps T_wi.
+  ObjectFrameReport track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                   const cv::Mat1b& mask, const Pose& world_from_camera);
+
+  const Pose& world_from_object() const noexcept { return world_from_object_; }
+  const TsdfVolume& volume() const noexcept { return volume_; }
+  // The Phong-shaded gray of the last predict() (for figures).
+  Image<float> predicted_gray() const;
+  int frames_fused() const noexcept { return frames_fused_; }
+  TsdfGrid download() const { return volume_.download(context_); }
+
+ private:
+  ObjectFrameReport upload(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba, const cv::Mat1b& mask);
+  void record_fusion(const Pose& object_from_camera);
+
+  engine::Context& context_;
+  ObjectModelConfig config_;
+  Intrinsics intrinsics_;
+  Preprocessor preprocessor_;
+  TsdfVolume volume_;
+  TsdfIntegrator integrator_;
+  Raycaster raycaster_;
+  IcpTracker tracker_;
+  ReferencePyramid reference_;
+  engine::Stream stream_;
+  Pose world_from_object_ = Pose::Identity();
+  Pose predicted_object_from_camera_ = Pose::Identity();
+  bool predicted_ = false;
+  int frames_fused_ = 0;
+};
+
+// The volume of an object model for `box` (exposed for tests).
+TsdfVolumeConfig object_volume(const OrientedBox& box, const ObjectModelConfig& config);
+
+}  // namespace slamm::objects

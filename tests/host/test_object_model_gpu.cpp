@@ -1,0 +1,249 @@
+// One object's 3D model (E, F, Upsilon on its own pixels, host/objects/object_model.h) on a
+// ray-traced table top: a textured box on a plane, seen from several known camera poses, then
+// pushed along the table (a fresh random slide and turn) in front of a still camera. The model
+// must follow the box (its corners within 3 mm) and its surface must lie on the box's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <random>
+
+#include "host/mesh/marching_cubes.h"
+#include "host/objects/object_learner.h"
+#include "host/objects/object_pixels.h"
+#include "robot/sim/shape_sdf.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/random.h"
+
+namespace slamm {
+namespace {
+
+const Intrinsics kK{525.0f, 525.0f, 319.5f, 239.5f, 640, 480};
+const Eigen::Vector3d kBoxSize(0.09, 0.06, 0.05);
+
+// World z up, the table top is z = 0.
+Pose look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Pose T = Pose::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = z.cross(x);
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
+}
+
+Pose box_pose(double x, double y, double yaw) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, kBoxSize.z() / 2);
+  return T;
+}
+
+std::uint32_t rgba(double r, double g, double b) {
+  const auto c = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 1.0) * 255.0); };
+  return c(r) | c(g) << 8 | c(b) << 16 | 0xff000000u;
+}
+
+struct Frame {
+  Image<std::uint16_t> depth{kK.width, kK.height};
+  Image<std::uint32_t> rgba{kK.width, kK.height};
+};
+
+// Ray traces the table and the box (slab test in the box's frame); the box's colour varies
+// with its own coordinates, so it moves with the box.
+Frame render(const Pose& world_from_camera, const Pose& world_from_box) {
+  Frame f;
+  const Pose box_from_world = world_from_box.inverse();
+  const Eigen::Vector3d half = kBoxSize / 2;
+  for (int y = 0; y < kK.height; ++y) {
+    for (int x = 0; x < kK.width; ++x) {
+      const Eigen::Vector3d ray_c((x - 319.5) / 525.0, (y - 239.5) / 525.0, 1.0);
+      const Eigen::Vector3d o = world_from_camera.translation();
+      const Eigen::Vector3d d = world_from_camera.linear() * ray_c;
+      double t_hit = std::numeric_limits<double>::infinity();
+      std::uint32_t colour = 0;
+      if (d.z() < 0) {
+        t_hit = -o.z() / d.z();
+        const Eigen::Vector3d p = o + t_hit * d;
+        const double check = (static_cast<int>(std::floor(p.x() / 0.05)) + static_cast<int>(std::floor(p.y() / 0.05))) & 1;
+        colour = rgba(0.5 + 0.2 * check, 0.5 + 0.2 * check, 0.45);
+      }
+      const Eigen::Vector3d ob = box_from_world * o, db = box_from_world.linear() * d;
+      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        const double lo = (-half(a) - ob(a)) / db(a), hi = (half(a) - ob(a)) / db(a);
+        t0 = std::max(t0, std::min(lo, hi));
+        t1 = std::min(t1, std::max(lo, hi));
+      }
+      if (t0 < t1 && t0 < t_hit) {
+        t_hit = t0;
+        const Eigen::Vector3d q = ob + t0 * db;
+        colour = rgba(0.6 + 0.4 * std::sin(90 * q.x()), 0.3 + 0.3 * std::cos(70 * q.y()), 0.5 + 0.4 * std::sin(60 * q.z()));
+      }
+      if (!std::isfinite(t_hit)) continue;
+      const double z = t_hit * ray_c.z();  // camera z (ray_c.z() = 1)
+      f.depth.at(x, y) = static_cast<std::uint16_t>(std::lround(1000 * z));
+      f.rgba.at(x, y) = colour;
+    }
+  }
+  return f;
+}
+
+const discovery::SupportPlane kTable{Eigen::Vector3d::UnitZ(), 0.0, 1.0};
+
+OrientedBox discovered_box(const Pose& world_from_box) {
+  // Discovery's estimate is rough: off by a centimetre, 2 cm too large.
+  OrientedBox b;
+  b.centre = world_from_box.translation() + Eigen::Vector3d(0.01, -0.005, 0);
+  b.axes = world_from_box.linear();
+  b.extents = kBoxSize + Eigen::Vector3d::Constant(0.02);
+  return b;
+}
+
+sim::SceneObject box_object() {
+  sim::SceneObject o;
+  o.parts.push_back({sim::Shape{sim::ShapeKind::kBox, kBoxSize, 0, 0}, Pose::Identity(), {}});
+  return o;
+}
+
+class ObjectModelGpu : public test::GpuTest {};
+
+TEST_F(ObjectModelGpu, ObjectPixelsAreTheBoxAboveTheTableOutsideTheRobot) {
+  const Pose camera = look_at({0, -0.6, 0.55}, {0, 0.1, 0});
+  const Pose box = box_pose(0, 0.1, 0.3);
+  const Frame f = render(camera, box);
+  const cv::Mat1b all(kK.height, kK.width, std::uint8_t{255});
+  const cv::Mat1b mask = objects::object_pixels(f.depth, kK, camera, kTable, all, {});
+  // Every masked pixel sees the box; every box pixel (its depth differs from the empty table's) is masked.
+  const Frame table = render(camera, box_pose(5, 5, 0));
+  int box_pixels = 0, wrong = 0;
+  for (int y = 0; y < kK.height; ++y) {
+    for (int x = 0; x < kK.width; ++x) {
+      const bool on_box = f.depth.at(x, y) + 10 < table.depth.at(x, y);
+      box_pixels += on_box;
+      wrong += on_box != (mask(y, x) != 0);
+    }
+  }
+  EXPECT_GT(box_pixels, 1500);
+  EXPECT_LT(wrong, box_pixels / 50);  // the box's bottom 6 mm are left to the table
+  // The robot's pixels never belong to the object.
+  Image<std::uint32_t> robot(kK.width, kK.height, 1u);
+  EXPECT_EQ(cv::countNonZero(objects::object_pixels(f.depth, kK, camera, kTable, all, robot)), 0);
+  const auto masked = objects::masked_depth(f.depth, mask);
+  for (int y = 0; y < kK.height; ++y) {
+    for (int x = 0; x < kK.width; ++x) ASSERT_EQ(masked.at(x, y), mask(y, x) ? f.depth.at(x, y) : 0);
+  }
+}
+
+// Seeds a learner with four views of the still box from known poses (discovery's frames).
+void seed_views(objects::ObjectLearner& learner, const Pose& box) {
+  std::vector<Frame> frames;
+  std::vector<Pose> cameras;
+  std::vector<cv::Mat1i> labels;
+  const Eigen::Vector3d target = box.translation();
+  for (const double angle : {-0.5, -0.15, 0.2, 0.55}) {
+    const Eigen::Vector3d eye = target + Eigen::Vector3d(0.7 * std::sin(angle), -0.7 * std::cos(angle), 0.5);
+    cameras.push_back(look_at(eye, target));
+    frames.push_back(render(cameras.back(), box));
+    labels.emplace_back(kK.height, kK.width, 7);  // discovery's segment: the whole image here
+  }
+  std::vector<objects::LearnerFrame> seeds;
+  for (std::size_t t = 0; t < frames.size(); ++t) seeds.push_back({&frames[t].depth, &frames[t].rgba, cameras[t]});
+  EXPECT_EQ(learner.seed(seeds, labels, 7), 4);
+}
+
+// The farthest of the box's corners where T_wi (the motion since the model's frame was set at
+// `start`) puts them from where they truly are.
+double corner_error(const Pose& world_from_object, const Pose& start, const Pose& truth) {
+  double worst = 0;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * kBoxSize.x(), (c & 2 ? 0.5 : -0.5) * kBoxSize.y(),
+                                 (c & 4 ? 0.5 : -0.5) * kBoxSize.z());
+    worst = std::max(worst, (world_from_object * (start * corner) - truth * corner).norm());
+  }
+  return worst;
+}
+
+TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
+  std::mt19937 rng(test::fresh_seed());
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Pose start = box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+  objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
+  seed_views(learner, start);
+  const Eigen::Vector3d target = start.translation();
+
+  // Push: the box slides up to 3 cm and turns up to 8 degrees over 12 frames; the camera stands still.
+  const Pose camera = look_at(target + Eigen::Vector3d(0.1, -0.7, 0.5), target);
+  const Eigen::Vector3d slide(0.03 * u(rng), 0.03 * u(rng), 0);
+  const double turn = 8 * std::numbers::pi / 180 * u(rng);
+  Pose truth = start;
+  const int steps = 12;
+  for (int s = 1; s <= steps; ++s) {
+    const double a = static_cast<double>(s) / steps;
+    truth = box_pose(start.translation().x() + a * slide.x(), start.translation().y() + a * slide.y(), 0);
+    truth.linear() = Eigen::AngleAxisd(a * turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
+    const Frame f = render(camera, truth);
+    const auto report = learner.observe({&f.depth, &f.rgba, camera}, {});
+    EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
+  }
+  EXPECT_EQ(learner.frames_tracked(), steps);
+  // T_wi is the box's motion since the model's frame was set (truth * start^-1): the box's
+  // corners where T_wi puts them must be within 1.5 voxels (3 mm) of the truth; seen runs
+  // end at 0.8-2.1 mm. (In angle that is a degree or so: a 9 cm box turned by 0.6 degrees
+  // moves its corners by half a millimetre, below the depth's millimetre steps.)
+  const Pose estimate = learner.model().world_from_object();
+  EXPECT_LT(corner_error(estimate, start, truth), 0.003) << "the farthest corner, m";
+
+  const Mesh mesh = marching_cubes(learner.model().download());
+  ASSERT_GT(mesh.vertex_count(), 500u);
+  double sum = 0;
+  for (const auto& v : mesh.positions) {
+    const Eigen::Vector3d p = estimate * Eigen::Vector3d(v.x, v.y, v.z);
+    sum += std::abs(sim::signed_distance(box_object(), truth, p));
+  }
+  EXPECT_LT(1000 * sum / static_cast<double>(mesh.vertex_count()), 1.5) << "mean surface error, mm";
+}
+
+// The hand hides the box while it pushes it 6-8 cm away (frames that are all robot); when the
+// hand is gone the box is outside its old silhouette's margin. The learner finds it among the
+// pixels that moved, re-acquires it and tracks on.
+TEST_F(ObjectModelGpu, ReacquiresABoxPushedAwayUnderTheHand) {
+  std::mt19937 rng(test::fresh_seed());
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Pose start = box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+  objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
+  seed_views(learner, start);
+  const Pose camera = look_at(start.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), start.translation());
+  const Image<std::uint32_t> all_robot(kK.width, kK.height, 1u);
+  for (int s = 0; s < 3; ++s) {
+    const Frame hidden = render(camera, start);
+    EXPECT_FALSE(learner.observe({&hidden.depth, &hidden.rgba, camera}, all_robot).tracked);
+  }
+  const double angle = std::numbers::pi * u(rng);
+  const double distance = 0.07 + 0.01 * u(rng);
+  Pose truth = box_pose(start.translation().x() + distance * std::cos(angle),
+                        start.translation().y() + distance * std::sin(angle), 0);
+  truth.linear() = Eigen::AngleAxisd(3 * std::numbers::pi / 180 * u(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                   start.linear();
+  for (int s = 0; s < 4; ++s) {
+    const Frame f = render(camera, truth);
+    // Gamma's motion: where the depth differs from the table with the box where it was.
+    const Frame before = render(camera, start);
+    cv::Mat1b moved(kK.height, kK.width, std::uint8_t{0});
+    for (int y = 0; y < kK.height; ++y) {
+      for (int x = 0; x < kK.width; ++x) {
+        if (std::abs(f.depth.at(x, y) - before.depth.at(x, y)) > 10) moved(y, x) = 255;
+      }
+    }
+    const auto report = learner.observe({&f.depth, &f.rgba, camera}, {}, moved);
+    EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
+  }
+  EXPECT_EQ(learner.reacquisitions(), 1);
+  EXPECT_LT(corner_error(learner.model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
+}
+
+}  // namespace
+}  // namespace slamm
