@@ -35,29 +35,43 @@ int ObjectLearner::seed(const std::vector<LearnerFrame>& frames, const std::vect
   return fused;
 }
 
-bool ObjectLearner::reacquire(const LearnerFrame& frame, const cv::Mat1b& silhouette, const Eigen::Vector3d& centroid,
-                              const Image<std::uint32_t>& exclude, const cv::Mat1b& moved) {
-  cv::Mat1b region = dilated(silhouette, config_.search_px);
+bool ObjectLearner::reacquire(const LearnerFrame& frame, const Image<std::uint32_t>& exclude, const cv::Mat1b& moved) {
+  const Pose lost_at = model_.world_from_object();
+  model_.place(last_tracked_);
+  const auto last = model_.predict(frame.world_from_camera);
+  cv::Mat1b region = dilated(last.silhouette, config_.search_px);
   if (!moved.empty()) cv::bitwise_and(region, moved, region);
   const cv::Mat1b found =
       object_pixels(*frame.depth, intrinsics_, frame.world_from_camera, plane_, region, exclude, config_.pixels);
+  // The largest blob: another object the robot moved may be in the search region too.
+  cv::Mat1i blobs, stats;
+  cv::Mat1d centres;
+  const int n = cv::connectedComponentsWithStats(found, blobs, stats, centres, 8, CV_32S);
+  int best = 0;
+  for (int b = 1; b < n; ++b) {
+    if (best == 0 || stats(b, cv::CC_STAT_AREA) > stats(best, cv::CC_STAT_AREA)) best = b;
+  }
   // Most of the object must be in view again: a sliver under the retreating hand would drag
   // the model onto it.
-  if (cv::countNonZero(found) < std::max(config_.model.min_pixels, cv::countNonZero(silhouette) / 2)) return false;
+  const int needed = std::max(config_.model.min_pixels, cv::countNonZero(last.silhouette) / 2);
+  if (best == 0 || stats(best, cv::CC_STAT_AREA) < needed) {
+    model_.place(lost_at);
+    return false;
+  }
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  double n = 0;
+  double count = 0;
   const Intrinsics& k = intrinsics_;
   for (int y = 0; y < found.rows; ++y) {
     for (int x = 0; x < found.cols; ++x) {
-      if (!found(y, x)) continue;
+      if (blobs(y, x) != best) continue;
       const double z = frame.depth->at(x, y) * static_cast<double>(config_.pixels.depth_scale);
       c += Eigen::Vector3d((x - static_cast<double>(k.cx)) / static_cast<double>(k.fx) * z,
                            (y - static_cast<double>(k.cy)) / static_cast<double>(k.fy) * z, z);
-      ++n;
+      ++count;
     }
   }
-  c /= n;
-  model_.shift(frame.world_from_camera.linear() * (c - centroid));
+  c /= count;
+  model_.place(Eigen::Translation3d(frame.world_from_camera.linear() * (c - last.centroid)) * last_tracked_);
   ++reacquisitions_;
   return true;
 }
@@ -77,9 +91,11 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
                          dilated(silhouette, config_.inflate_px), exclude, config_.pixels);
   };
   last_mask_ = pixels_in(prediction.silhouette);
-  if (lost_streak_ > 0 && reacquire(frame, prediction.silhouette, prediction.centroid, exclude, moved)) {
+  if (lost_streak_ > 0) {
+    // Predicted again either way: the search casts from where the object was last tracked.
+    const bool found = reacquire(frame, exclude, moved);
     prediction = model_.predict(frame.world_from_camera);
-    last_mask_ = pixels_in(prediction.silhouette);
+    if (found) last_mask_ = pixels_in(prediction.silhouette);
   }
   const cv::Mat1b& silhouette = prediction.silhouette;
   ObjectFrameReport report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera);
@@ -87,6 +103,7 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
                 cv::countNonZero(silhouette), report.pixels, report.tracked, 100 * report.inlier_share, report.failure);
   (report.tracked ? frames_tracked_ : frames_lost_) += 1;
   lost_streak_ = report.tracked ? 0 : lost_streak_ + 1;
+  if (report.tracked) last_tracked_ = model_.world_from_object();
   if (!report.tracked) {
     // Numbers differ from frame to frame; the kind of failure does not.
     std::string kind = report.failure;

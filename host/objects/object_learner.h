@@ -68,12 +68,13 @@ class ObjectLearner {
   ObjectLearnerConfig config_;
   ObjectModel model_;
   cv::Mat1b last_mask_;
-  // Re-acquires a lost object: the object pixels of the wide search region, and the model
-  // moved so that its predicted surface's centroid meets theirs. False when nothing is there.
-  bool reacquire(const LearnerFrame& frame, const cv::Mat1b& silhouette, const Eigen::Vector3d& centroid,
-                 const Image<std::uint32_t>& exclude, const cv::Mat1b& moved);
+  // Re-acquires a lost object: the largest blob of object pixels that moved within the search
+  // margin of where the object was last tracked, and the model moved from there so that its
+  // predicted surface's centroid meets the blob's. False (T_wi as it was) when none is there.
+  bool reacquire(const LearnerFrame& frame, const Image<std::uint32_t>& exclude, const cv::Mat1b& moved);
 
   int frames_tracked_ = 0, frames_lost_ = 0, lost_streak_ = 0, reacquisitions_ = 0;
+  Pose last_tracked_ = Pose::Identity();  // T_wi when the object was last tracked (or seeded)
   std::map<std::string, int> lost_reasons_;
 };
 

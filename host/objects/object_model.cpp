@@ -74,8 +74,8 @@ ObjectModel::ObjectModel(engine::Context& context, const Intrinsics& intrinsics,
   stream_.submit_and_wait();
 }
 
-void ObjectModel::shift(const Eigen::Vector3d& t) {
-  world_from_object_ = Eigen::Translation3d(t) * world_from_object_;
+void ObjectModel::place(const Pose& world_from_object) {
+  world_from_object_ = world_from_object;
   predicted_ = false;
 }
 

@@ -72,9 +72,8 @@ class ObjectModel {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   };
   Prediction predict(const Pose& world_from_camera);
-  // Moves T_wi by a world translation (re-acquiring an object that was lost: the next
-  // predict() looks for it there).
-  void shift(const Eigen::Vector3d& world_translation);
+  // Sets T_wi (re-acquiring an object that was lost: the next predict() looks for it there).
+  void place(const Pose& world_from_object);
   // F at a known object pose (the object still where the model's frame was set: discovery's
   // frames, before anything touched it).
   ObjectFrameReport fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
