@@ -31,7 +31,9 @@ add_library(slamm_host STATIC
   pipeline/discovery_input.cpp
   pipeline/discovery_report.cpp
   pipeline/fuse_job.cpp
+  pipeline/model_error.cpp
   pipeline/motion_watch.cpp
+  pipeline/object_export.cpp
   pipeline/run_figures.cpp
   pipeline/run_job.cpp
   pipeline/sim_bench.cpp

@@ -15,7 +15,8 @@ MotionWatch::MotionWatch(engine::Context& context, const sim::Scene& scene, cons
       stream_(context) {}
 
 MotionSegmentation MotionWatch::observe(const SceneSlam& slam, const robot::RobotState& joints) {
-  upload_image(context_, exclude_, self_mask_.render(joints, slam.pose()));
+  robot_mask_ = self_mask_.render(joints, slam.pose());
+  upload_image(context_, exclude_, robot_mask_);
   stream_.begin();
   detector_.record(stream_, slam.virtual_view(), slam.live().raw_metres(), slam.live().level(0).intensity, &exclude_);
   stream_.submit_and_wait();

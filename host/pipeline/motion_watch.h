@@ -23,12 +23,15 @@ class MotionWatch {
   MotionSegmentation observe(const SceneSlam& slam, const robot::RobotState& joints);
 
   double gpu_ms() const noexcept { return gpu_ms_; }  // of the last observe
+  // The robot's self-mask of the last observe (1 = robot).
+  const Image<std::uint32_t>& robot_mask() const noexcept { return robot_mask_; }
 
  private:
   engine::Context& context_;
   MotionDetector detector_;
   RobotSelfMask self_mask_;
   engine::Buffer exclude_;
+  Image<std::uint32_t> robot_mask_;
   engine::Stream stream_;
   double gpu_ms_ = 0;
 };

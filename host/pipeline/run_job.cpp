@@ -27,7 +27,10 @@
 #include "host/pipeline/candidate_box.h"
 #include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
+#include "host/pipeline/model_error.h"
 #include "host/pipeline/motion_watch.h"
+#include "host/pipeline/object_export.h"
+#include "host/objects/object_learner.h"
 #include "host/pipeline/run_figures.h"
 #include "host/pipeline/sim_job.h"
 #include "host/sim/render_world.h"
@@ -71,9 +74,68 @@ std::string truth_of(const discovery::Candidate& c, const discovery::LabelVideo&
   return best >= robot_mask_id(0) ? "robot" : "background";
 }
 
+nlohmann::json matrix_json(const Pose& pose) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
+  return rows;
+}
+
+// A verified object's learned model: exported, measured against the simulator's truth
+// (sim_from_slam takes the run's world into the simulator's), described for report.json.
+nlohmann::json learn_report(const std::filesystem::path& out, int id, const discovery::Candidate& candidate,
+                            const std::string& name_gt, const objects::ObjectLearner* learner,
+                            const std::string& failure, const cv::Mat3b& live, const sim::Scene& scene,
+                            const std::vector<sim::Pose>& truth, const Pose& sim_from_slam) {
+  nlohmann::json j{{"id", id}, {"candidate", candidate.id}, {"name_gt", name_gt}, {"verified", true}, {"action", "poke"}};
+  const Mesh mesh = learner ? marching_cubes(learner->model().download()) : Mesh{};
+  if (mesh.empty()) {
+    j["learned"] = false;
+    j["failure"] = learner ? "the model has no surface" : failure;
+    return j;
+  }
+  const objects::ObjectModel& model = learner->model();
+  // Extents along the model volume's axes (the discovered box's).
+  const Pose volume_from_object = model.volume().config().world_from_volume.inverse();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& v : mesh.positions) {
+    const Eigen::Vector3d p = volume_from_object * Eigen::Vector3d(v.x, v.y, v.z);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3d extents = hi - lo;
+  const ObjectFiles files = export_object(out, id, name_gt, *learner, mesh, live);
+  j["learned"] = true;
+  j["frames_tracked"] = learner->frames_tracked();
+  j["frames_lost"] = learner->frames_lost();
+  j["lost_reasons"] = learner->lost_reasons();
+  j["reacquisitions"] = learner->reacquisitions();
+  j["frames_fused"] = model.frames_fused();
+  j["extents_m"] = {extents.x(), extents.y(), extents.z()};
+  j["pose_world"] = matrix_json(model.world_from_object());
+  j["file"] = files.glb;
+  j["ply"] = files.ply;
+  j["vertices"] = mesh.vertex_count();
+  // Two measures against the truth. The shape: the model in its own frame, which is the world
+  // when the exploration saw the object at its initial pose. The tracking: the model at its
+  // last T_wi against the object where it then truly was (large when the object was lost).
+  for (std::size_t o = 0; o < scene.objects.size() && o < truth.size(); ++o) {
+    if (scene.objects[o].name != name_gt) continue;
+    if (const auto e = surface_error(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object)) {
+      j["surface_error_mm"] = e->mean_mm;
+      j["surface_error_p90_mm"] = e->p90_mm;
+    }
+    if (const auto e = surface_error(mesh, sim_from_slam * model.world_from_object(), scene.objects[o], truth[o])) {
+      j["tracked_surface_error_mm"] = e->mean_mm;
+    }
+  }
+  return j;
+}
+
 struct Exploration {
   discovery::DiscoveryVideo video;
   std::vector<Image<std::uint32_t>> masks;  // ground truth of the video's frames, for evaluation
+  std::vector<Image<std::uint16_t>> raw_depth;  // the video's frames as the sensor gave them (object models' seeds)
+  std::vector<Image<std::uint32_t>> raw_rgba;
   std::vector<io::StampedPose> trajectory;
   std::vector<double> frame_ms;
   int tracking_failures = 0;
@@ -90,6 +152,7 @@ void run_loop(const RunOptions& o) {
   const sim::Scene scene = o.scene ? sim::load_scene(*o.scene) : sim::default_scene();
   std::error_code ec;
   std::filesystem::create_directories(o.out / "figures", ec);
+  if (!ec) std::filesystem::create_directories(o.out / "objects", ec);
   if (ec) throw InputError(o.out, "cannot create the output folder");
 
   engine::Context context;
@@ -121,6 +184,8 @@ void run_loop(const RunOptions& o) {
       if (i % stride == 0 && static_cast<int>(ex.video.frames.size()) < o.discovery_frames) {
         ex.video.frames.push_back(discovery_frame(f, report.world_from_camera));
         ex.masks.push_back(f.mask);
+        ex.raw_depth.push_back(f.depth_mm);
+        ex.raw_rgba.push_back(f.rgba);
       }
     });
   }
@@ -160,6 +225,10 @@ void run_loop(const RunOptions& o) {
   for (const auto& c : candidates) {
     estimates.push_back(candidate_estimate(c, *plane, fmt::format("candidate_{:02d}", c.id)));
   }
+  std::vector<objects::LearnerFrame> seeds;
+  for (std::size_t t = 0; t < ex.video.frames.size(); ++t) {
+    seeds.push_back({&ex.raw_depth[t], &ex.raw_rgba[t], ex.video.frames[t].T_wc});
+  }
   CandidateVerdicts verdicts(boxes, k);
   MotionWatch watch(context, scene, session.robot_model(), k);
 
@@ -167,7 +236,8 @@ void run_loop(const RunOptions& o) {
   // new in its footprint since its manipulation began: what earlier pokes moved into it
   // (S_0 is not updated while things move) is in the window's first frame already.
   std::vector<std::string> outcome(candidates.size());
-  std::vector<double> watch_ms, gamma_ms;
+  std::vector<double> watch_ms, gamma_ms, learn_ms;
+  nlohmann::json learned = nlohmann::json::array();
   std::vector<std::optional<RunFigure>> strongest(candidates.size());
   int frame = o.explore_frames;
   // Face the table (head pan 0), then keep the head still: every window sees one view.
@@ -182,9 +252,22 @@ void run_loop(const RunOptions& o) {
     for (std::size_t j = 0; j < estimates.size(); ++j) {
       if (j != i) others.push_back(estimates[j]);
     }
+    // The candidate's 3D model learns from the poke's frames too: if it moves it is an object,
+    // and what it showed while moving is what is known of it.
+    std::optional<objects::ObjectLearner> learner;
+    std::string learn_failure;
+    try {
+      learner.emplace(context, k, boxes[i], *plane);
+      learner->seed(seeds, labels, candidates[i].label);
+    } catch (const std::invalid_argument& e) {
+      learner.reset();
+      learn_failure = e.what();
+    }
     session.manipulate(estimates[i], others, /*allow_grasp=*/false);
     fmt::print("manipulate {}: poke\n", estimates[i].name);
     std::fflush(stdout);
+    std::vector<sim::Pose> truth_poses;
+    cv::Mat3b last_live;
     cv::Mat1b baseline;
     int idle_frames = 0, frames_in_window = 0;
     double best_share = -1;
@@ -196,6 +279,7 @@ void run_loop(const RunOptions& o) {
         slam->view_frame(f.depth_mm, f.rgba, pose);
         const MotionSegmentation motion = watch.observe(*slam, *r.joints);
         gamma_ms.push_back(watch.gpu_ms());
+        truth_poses = *r.object_poses;
         if (baseline.empty()) {
           cv::dilate(motion.mask, baseline, cv::Mat(), {-1, -1}, 3);
         }
@@ -203,11 +287,17 @@ void run_loop(const RunOptions& o) {
         cv::bitwise_not(baseline, not_baseline);
         cv::bitwise_and(motion.mask, not_baseline, fresh);
         verdicts.observe(frame, fresh, pose, i);
+        if (learner) {
+          const auto l0 = Clock::now();
+          learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh);
+          learn_ms.push_back(ms_since(l0));
+        }
         const double share = verdicts.evidence()[i].max_share;
         if (share >= best_share) {  // ties: the later frame (a rejected candidate after its poke)
           best_share = share;
           strongest[i] = RunFigure{io::bgr_from_rgba(f.rgba), fresh.clone(), motion, box_footprint(boxes[i], pose, k), frame};
         }
+        if (session.idle()) last_live = io::bgr_from_rgba(f.rgba);
         ex.trajectory.push_back({r.time, pose});
         watch_ms.push_back(ms_since(t0));
         if (frames_in_window % 20 == 0) {
@@ -232,6 +322,11 @@ void run_loop(const RunOptions& o) {
     fmt::print("manipulate {}: {}; motion in {} of {} frames, max share {:.2f}\n", estimates[i].name, outcome[i],
                e.frames_moving, e.frames_seen, e.max_share);
     std::fflush(stdout);
+    if (outcome[i] == "poked" && e.verified(verdicts.params())) {
+      learned.push_back(learn_report(o.out, static_cast<int>(learned.size()), candidates[i],
+                                     truth_of(candidates[i], labels, ex.masks, scene), learner ? &*learner : nullptr,
+                                     learn_failure, last_live, scene, truth_poses, ex.slam_from_head.inverse()));
+    }
   }
 
   // Verify and export.
@@ -263,6 +358,23 @@ void run_loop(const RunOptions& o) {
   nlohmann::json cand{{"frames", frame_ids}, {"support_plane", plane_json(*plane)}, {"candidates", nlohmann::json::array()}};
   for (const auto& c : candidates) cand["candidates"].push_back(candidate_json(c, frame_ids));
   io::write_text_atomic(o.out / "candidates.json", cand.dump(1) + "\n");
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const auto& c : list) {
+    if (c["verdict"] != "verified") {
+      rejected.push_back({{"candidate", c["id"]}, {"name", c["name"]}, {"truth", c["truth"]},
+                          {"reason", c["verdict"] == "rejected" ? "no motion in its footprint after its poke"
+                                                                : c["manipulation"].get<std::string>()}});
+    }
+  }
+  io::write_text_atomic(o.out / "report.json",
+                        nlohmann::json{{"objects", learned},
+                                       {"rejected", rejected},
+                                       {"timings_ms", {{"watch_frame", summary_json(watch_ms)},
+                                                       {"gamma_gpu", summary_json(gamma_ms)},
+                                                       {"learn_frame", summary_json(learn_ms)}}},
+                                       {"per_object_frame_ms", summary_json(learn_ms)},
+                                       {"truth_note", "name_gt and surface_error_mm come from the simulator, for evaluation"}}
+                            .dump(1) + "\n");
   io::write_tum_trajectory(o.out / "trajectory.txt", ex.trajectory);
   const Mesh mesh = marching_cubes(slam->volume().download(context));
   io::write_glb(o.out / "scene.glb", mesh, "scene", 0);

@@ -6,16 +6,25 @@
 // robot's links left out) -> verify (a candidate whose footprint moved is an object, one that
 // did not is rejected, one the robot cannot reach is reported) -> export.
 //
+// While a candidate is poked its 3D model learns (objects/object_learner.h): seeded from its
+// discovery segment, tracked and fused on every watched frame; a verified candidate's model is
+// exported.
+//
 // Writes
+//   OUT/report.json         per verified object: its model's file, pose, extents, frames tracked
+//                           and lost (with why), and against the simulator's truth its name and
+//                           mean surface error; the rejected candidates with the reason; timings
+//   OUT/objects/object_NN.glb, .ply  each verified object's model (object_export.h)
 //   OUT/trajectory.txt      the camera's poses (TUM format)
 //   OUT/scene.glb, .ply     S_0's mesh
 //   OUT/candidates.json     D's candidates (as `slamm discover` writes them) and the support plane
 //   OUT/verification.json   per candidate: what was done, the motion evidence, the verdict; with
 //                           the simulator's ground truth (`truth`) for evaluation only
 //   OUT/metrics.json        stage timings and counts
-//   OUT/figures/            discovery overlays, and per candidate the frame of its strongest
-//                           motion: live frame, motion regions, Gamma's contours, its footprint
-// Learning the verified objects' models (G, L, H, E, F per object) and their export follow.
+//   OUT/figures/            discovery overlays; per candidate the frame of its strongest motion
+//                           (live frame, motion regions, Gamma's contours, its footprint); per
+//                           object its last tracking mask and its model's Phong-shaded ray cast
+// Not yet: the level set (G, L, H) as the objects' tracking mask, grasps, the pipelined scheduler.
 #pragma once
 
 #include <filesystem>

@@ -315,7 +315,7 @@ struct SimSession::Impl {
     const auto r1 = std::chrono::steady_clock::now();
     render_ms += std::chrono::duration<double, std::milli>(r1 - r0).count();
     record_state();
-    sink(SimRecord{frame_index, robot.time(), &frame, &state.robot});
+    sink(SimRecord{frame_index, robot.time(), &frame, &state.robot, &state.object_poses});
     frame_times.push_back(robot.time());
 
     const auto p0 = std::chrono::steady_clock::now();

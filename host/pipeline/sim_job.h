@@ -60,6 +60,9 @@ struct SimRecord {
   double time = 0;  // simulated seconds
   const SimFrame* frame = nullptr;
   const robot::RobotState* joints = nullptr;  // the state the frame shows
+  // Every object's true pose then (the scene's order): the simulator's ground truth, for
+  // evaluating what was learned, never for the pipeline to read.
+  const std::vector<sim::Pose>* object_poses = nullptr;
 };
 
 // The simulated world under a script, one camera frame at a time (for run_sim and the bench).

@@ -1,9 +1,13 @@
 // `slamm run` end to end on the default simulated scene: explore, discover, poke every
-// candidate, verify by motion. Judged against the simulator's ground truth (the `truth` field the
-// run writes for evaluation): every real object is verified, the paper sheet is rejected, and
-// nothing else is reported as an object.
+// candidate, verify by motion, learn and export each verified object's model. Judged against
+// the simulator's ground truth (the `truth` and `name_gt` fields the run writes for
+// evaluation): every real object is verified, the paper sheet is rejected, nothing else is
+// reported as an object, and every object's model is a glTF file that passes the Khronos
+// validator.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -39,6 +43,23 @@ TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheet) {
   const auto m = read_json(out.path() / "metrics.json");
   EXPECT_EQ(m["tracking_failures"], 0);
   EXPECT_TRUE(std::filesystem::exists(out.path() / "figures" / "discovery_000000.png"));
+
+  const auto report = read_json(out.path() / "report.json");
+  std::set<std::string> learned;
+  for (const auto& o : report["objects"]) {
+    const std::string name = o["name_gt"];
+    ASSERT_TRUE(o["learned"].get<bool>()) << name << ": " << o.dump();
+    learned.insert(name);
+    EXPECT_GT(o["frames_fused"].get<int>(), 5) << name;
+    const auto glb = out.path() / o["file"].get<std::string>();
+    const std::string validate = std::string("'") + SLAMM_NODE + "' '" + SLAMM_VALIDATE_GLTF + "' '" + glb.string() +
+                                 "' > /dev/null";
+    EXPECT_EQ(std::system(validate.c_str()), 0) << glb << " fails the Khronos glTF validator";
+    EXPECT_TRUE(std::filesystem::exists(out.path() / o["ply"].get<std::string>())) << name;
+  }
+  EXPECT_EQ(learned, objects);
+  ASSERT_EQ(report["rejected"].size(), 1u);
+  EXPECT_EQ(report["rejected"][0]["truth"], "white_paper");
 }
 
 }  // namespace
