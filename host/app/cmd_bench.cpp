@@ -13,6 +13,7 @@
 
 #include "engine/context.h"
 #include "engine/stream.h"
+#include "host/app/bench_learning.h"
 #include "host/app/bench_robot_sim.h"
 #include "host/app/commands.h"
 #include "host/core/stats.h"
@@ -37,6 +38,7 @@ struct Options {
   std::vector<int> resolutions{256, 512};
   bool skip_robot = false;
   bool skip_discovery = false;
+  bool skip_learning = false;
 };
 
 // Per operator, the GPU ms of each measured run; scopes of one name within a run (one per
@@ -163,6 +165,7 @@ void run(const Options& o) {
   }
   if (!o.skip_robot) bench_robot_and_sim(context, 5, report);
   if (!o.skip_discovery) bench_discovery(context, 10, report);
+  if (!o.skip_learning) bench_learning(context, 10, report);
   if (o.json) {
     io::write_text_atomic(*o.json, report.dump(2) + "\n");
     fmt::print("wrote {}\n", o.json->string());
@@ -182,6 +185,8 @@ void add_bench_command(CLI::App& app) {
       ->capture_default_str()
       ->delimiter(',');
   cmd->add_flag("--skip-robot", o->skip_robot, "Leave out IK and the simulated camera");
+  cmd->add_flag("--skip-learning", o->skip_learning,
+                "Leave out the learning stage (the scene and 1, 2, 4, 8 objects per watched frame)");
   cmd->add_flag("--skip-discovery", o->skip_discovery,
                 "Leave out appearance discovery (spectral on 10 frames, Felzenszwalb per frame)");
   cmd->callback([o] { run(*o); });

@@ -3,6 +3,8 @@
 // benchmarks), so it has a program of its own with the `slow` label.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -36,6 +38,16 @@ TEST(BenchCli, ReportsEveryOperator) {
     EXPECT_LE(s["median_ms"].get<double>(), s["max_ms"].get<double>()) << op;
     EXPECT_NE(r.out.find(op), std::string::npos) << "printed table lacks " << op;
   }
+  // The learning stage: the scene alone, then 1, 2, 4 and 8 objects, each costing more.
+  const auto& rows = report["learning"]["rows"];
+  ASSERT_EQ(rows.size(), 5u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i]["objects"], std::vector<int>({0, 1, 2, 4, 8})[i]);
+    EXPECT_GT(rows[i]["median_ms"].get<double>(), 0.0);
+  }
+  EXPECT_GT(rows[4]["median_ms"].get<double>(), rows[1]["median_ms"].get<double>());
+  EXPECT_GT(report["learning"]["first_object_ms"].get<double>(), 0.0);
+  EXPECT_NE(r.out.find("learn_8_objects"), std::string::npos);
 }
 
 }  // namespace

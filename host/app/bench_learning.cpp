@@ -1,0 +1,112 @@
+#include "host/app/bench_learning.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <optional>
+#include <deque>
+#include <vector>
+
+#include "host/core/stats.h"
+#include "host/objects/object_learner.h"
+#include "host/pipeline/motion_watch.h"
+#include "host/sim/render_world.h"
+#include "host/sim/scene_renderer.h"
+#include "host/slam/scene_slam.h"
+#include "host/slam/volume_fit.h"
+#include "robot/kinematics/robot_model.h"
+#include "robot/sim/scene_parser.h"
+#include "robot/sim/shape_geometry.h"
+
+namespace slamm::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// The object's bounding box along its own axes, from the scene description: the boxes the
+// learners start from (a run's come from discovery; their accuracy does not change the cost).
+OrientedBox object_box(const sim::SceneObject& o, const Pose& T_world_object) {
+  Eigen::Vector3d lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Vector3d axis = T_world_object.linear().col(a);
+    double l = 1e9, h = -1e9;
+    for (const auto& part : o.parts) {
+      const Pose T = T_world_object * part.T_object_part;
+      h = std::max(h, axis.dot(sim::support_point(part.shape, T, axis)));
+      l = std::min(l, axis.dot(sim::support_point(part.shape, T, -axis)));
+    }
+    lo(a) = l;
+    hi(a) = h;
+  }
+  OrientedBox box;
+  box.axes = T_world_object.linear();
+  box.centre = box.axes * (lo + hi) / 2;
+  box.extents = hi - lo;
+  return box;
+}
+
+}  // namespace
+
+void bench_learning(engine::Context& context, int frames, nlohmann::json& report) {
+  const robot::RobotModel baxter = robot::baxter_model();
+  const sim::Scene scene = sim::default_scene();
+  SceneRenderer renderer(context, scene, baxter);
+  SimState state = initial_sim_state(scene);
+  // Two frames of the still scene (their depth noise differs), watched in turn.
+  std::vector<SimFrame> views;
+  for (std::uint32_t t = 0; t < 2; ++t) {
+    state.frame_index = t;
+    views.push_back(renderer.render(state));
+  }
+  const Intrinsics k = views[0].intrinsics;
+  const Pose camera = views[0].T_world_camera;
+  SceneSlamConfig config;
+  config.volume = fit_volume(views[0].depth_mm, k, camera, config.preprocess, {.resolution = 256, .max_depth = 2.0});
+  SceneSlam slam(context, k, config, camera);
+  slam.process_frame(views[0].depth_mm, views[0].rgba);
+  MotionWatch watch(context, scene, baxter, k);
+  discovery::SupportPlane table;
+  table.normal = scene.table.T_world_table.linear().col(2);
+  table.offset = table.normal.dot(scene.table.T_world_table.translation());
+
+  nlohmann::json rows = nlohmann::json::array();
+  double first_object_ms = 0;
+  for (const int n : {0, 1, 2, 4, 8}) {
+    std::deque<objects::ObjectLearner> learners;  // not movable (they own GPU streams)
+    for (int i = 0; i < n; ++i) {
+      const auto o = static_cast<std::size_t>(i) % scene.objects.size();  // 8 > 6 objects: some twice
+      const OrientedBox box = object_box(scene.objects[o], state.object_poses[o]);
+      learners.emplace_back(context, k, box, table);
+      const auto footprint = box_footprint(box, camera, k);
+      cv::Mat1i label(k.height, k.width, 0);
+      if (footprint) label.setTo(1, *footprint);
+      learners.back().seed({{&views[0].depth_mm, &views[0].rgba, camera}}, {label}, 1);
+    }
+    std::vector<double> ms;
+    for (int f = 0; f < frames; ++f) {
+      const SimFrame& v = views[static_cast<std::size_t>(f % 2)];
+      const auto start = Clock::now();
+      slam.view_frame(v.depth_mm, v.rgba, camera);
+      const MotionSegmentation motion = watch.observe(slam, state.robot);
+      for (auto& l : learners) l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask);
+      ms.push_back(ms_since(start));
+    }
+    const Summary s = summarize(ms);
+    if (n == 1) first_object_ms = s.median - rows[0]["median_ms"].get<double>();
+    const double scene_ms = rows.empty() ? s.median : rows[0]["median_ms"].get<double>();
+    const double per_extra = n > 1 ? (s.median - scene_ms - first_object_ms) / (n - 1) : 0;
+    fmt::print("{:<20} {:>10.1f} ms per frame median ({:.1f} min, {:.1f} max){}\n",
+               n == 0 ? std::string("learn_scene_only") : fmt::format("learn_{}_objects", n), s.median, s.min, s.max,
+               n > 1 ? fmt::format("; each object after the first {:.1f} ms ({:.2f} of the first's {:.1f})", per_extra,
+                                   per_extra / first_object_ms, first_object_ms)
+                     : "");
+    rows.push_back({{"objects", n}, {"median_ms", s.median}, {"min_ms", s.min}, {"max_ms", s.max},
+                    {"extra_object_over_first", n > 1 ? per_extra / first_object_ms : 0.0}});
+  }
+  report["learning"] = {{"frames", frames}, {"width", k.width}, {"height", k.height}, {"rows", rows},
+                        {"first_object_ms", first_object_ms}};
+}
+
+}  // namespace slamm::app
