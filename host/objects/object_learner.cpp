@@ -91,14 +91,18 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
                          dilated(silhouette, config_.inflate_px), exclude, config_.pixels);
   };
   last_mask_ = pixels_in(prediction.silhouette);
+  bool found = false;
   if (lost_streak_ > 0) {
     // Predicted again either way: the search casts from where the object was last tracked.
-    const bool found = reacquire(frame, exclude, moved);
+    found = reacquire(frame, exclude, moved);
     prediction = model_.predict(frame.world_from_camera);
     if (found) last_mask_ = pixels_in(prediction.silhouette);
   }
   const cv::Mat1b& silhouette = prediction.silhouette;
-  ObjectFrameReport report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera);
+  const bool visible = cv::countNonZero(last_mask_) >=
+                       config_.min_visible_share * cv::countNonZero(prediction.silhouette);
+  ObjectFrameReport report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera,
+                                                   visible, found ? config_.reacquired_motion_scale : 1.0);
   spdlog::debug("object learner: silhouette {} px, object {} px, tracked {} ({:.0f} % inliers) {}",
                 cv::countNonZero(silhouette), report.pixels, report.tracked, 100 * report.inlier_share, report.failure);
   (report.tracked ? frames_tracked_ : frames_lost_) += 1;

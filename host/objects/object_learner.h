@@ -37,6 +37,11 @@ struct ObjectLearnerConfig {
   // Re-acquisition: once the object is lost (the hand hid it while pushing it away), it is
   // looked for this far around its last silhouette, among the pixels that moved.
   int search_px = 90;       // ~15 cm at 1 m
+  double reacquired_motion_scale = 3;  // what the object may have moved and turned while hidden
+  // A frame is fused only when this share of the predicted silhouette is seen: the object half
+  // under the hand is tracked, but what little shows of it would not improve the model and a
+  // finger the self-mask missed would be fused as object.
+  double min_visible_share = 0.6;
 };
 
 class ObjectLearner {

@@ -35,8 +35,9 @@ IcpParams ObjectModelConfig::object_icp_params() {
   // before (the damping is a thousandth of their curvature).
   p.damping = 0.05;
   p.min_eigenvalue = 0;
-  p.max_translation = 0.05;  // per frame: 1 m/s at 20 Hz
-  p.max_rotation_deg = 20;
+  // The object's motion is judged by ObjectModelConfig's own rule, in the world.
+  p.max_translation = 1e9;
+  p.max_rotation_deg = 360;
   return p;
 }
 
@@ -146,7 +147,8 @@ ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Ima
 }
 
 ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                                              const cv::Mat1b& mask, const Pose& world_from_camera) {
+                                              const cv::Mat1b& mask, const Pose& world_from_camera, bool fuse,
+                                              double motion_scale) {
   if (!predicted_) throw std::logic_error("ObjectModel::track_and_fuse needs predict() at the frame's pose first");
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
@@ -169,11 +171,24 @@ ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth,
     report.failure = fmt::format("only {:.0f} % of the object's pixels are inliers", 100 * report.inlier_share);
     return report;
   }
+  const Pose world_from_object = orthonormalized(world_from_camera * r.world_from_live.inverse());
+  const Pose motion = world_from_object * world_from_object_.inverse();  // in the world
+  // About the object's centre (its volume's middle), not the world's origin.
+  const Eigen::Vector3d centre = world_from_object_ * (volume_.config().world_from_volume *
+                                                       Eigen::Vector3d::Constant(volume_.config().side / 2));
+  const double moved = (motion * centre - centre).norm();
+  const double turned = rotation_degrees(motion);
+  if (moved > motion_scale * config_.max_translation || turned > motion_scale * config_.max_rotation_deg) {
+    report.failure = fmt::format("implausible object motion of {:.3f} m / {:.1f} deg", moved, turned);
+    return report;
+  }
   report.tracked = true;
-  world_from_object_ = orthonormalized(world_from_camera * r.world_from_live.inverse());
-  record_fusion(r.world_from_live);
-  report.gpu_ms += device_ms(stream_);
-  report.fused = true;
+  world_from_object_ = world_from_object;
+  if (fuse) {
+    record_fusion(r.world_from_live);
+    report.gpu_ms += device_ms(stream_);
+    report.fused = true;
+  }
   return report;
 }
 

@@ -41,6 +41,11 @@ struct ObjectModelConfig {
   // Share of the masked pixels that must be ICP inliers at level 0 (the scene's rule, a share
   // of the whole image, means nothing for an object of 2 % of it).
   double min_inlier_share = 0.3;
+  // The object's own motion per frame (in the world, about its frame's origin) beyond which a
+  // track is implausible. E's jump rule judges the camera in the object's frame, where a turn
+  // of the object swings the camera by its distance times the angle: it is off for objects.
+  double max_translation = 0.05;     // metres: 1 m/s at 20 Hz
+  double max_rotation_deg = 20;
   IcpParams icp = object_icp_params();
   PreprocessParams preprocess;
 
@@ -78,10 +83,13 @@ class ObjectModel {
   // frames, before anything touched it).
   ObjectFrameReport fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                          const cv::Mat1b& mask, const Pose& world_from_camera);
-  // E against the last predict() (which must have been at this camera pose), then F at the
-  // tracked pose; T_wi follows the estimate. A failed track fuses nothing and keeps T_wi.
+  // E against the last predict() (which must have been at this camera pose), then, when
+  // `fuse`, F at the tracked pose; T_wi follows the estimate. A failed track fuses nothing and
+  // keeps T_wi. `motion_scale` widens the plausible motion (after a re-acquisition the object
+  // may have turned far while it was hidden).
   ObjectFrameReport track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                                   const cv::Mat1b& mask, const Pose& world_from_camera);
+                                   const cv::Mat1b& mask, const Pose& world_from_camera, bool fuse = true,
+                                   double motion_scale = 1.0);
 
   const Pose& world_from_object() const noexcept { return world_from_object_; }
   const TsdfVolume& volume() const noexcept { return volume_; }

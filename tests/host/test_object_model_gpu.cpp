@@ -10,6 +10,8 @@
 #include <optional>
 #include <random>
 
+#include <opencv2/imgproc.hpp>
+
 #include "host/mesh/marching_cubes.h"
 #include "host/objects/object_learner.h"
 #include "host/objects/object_pixels.h"
@@ -217,6 +219,24 @@ TEST_F(ObjectModelGpu, ReacquiresABoxPushedAwayUnderTheHand) {
   objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
   seed_views(learner, start);
   const Pose camera = look_at(start.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), start.translation());
+  // The hand arrives: with half of the box hidden the frame is tracked but not fused.
+  {
+    const Frame f = render(camera, start);
+    const Frame table = render(camera, box_pose(5, 5, 0));
+    cv::Mat1b on_box(kK.height, kK.width, std::uint8_t{0});
+    for (int y = 0; y < kK.height; ++y) {
+      for (int x = 0; x < kK.width; ++x) on_box(y, x) = f.depth.at(x, y) + 10 < table.depth.at(x, y) ? 255 : 0;
+    }
+    Image<std::uint32_t> half(kK.width, kK.height, 0u);
+    const cv::Rect box = cv::boundingRect(on_box);
+    for (int y = 0; y < kK.height; ++y) {
+      for (int x = 0; x < box.x + box.width / 2; ++x) half.at(x, y) = 1;
+    }
+    const int fused = learner.model().frames_fused();
+    const auto report = learner.observe({&f.depth, &f.rgba, camera}, half);
+    EXPECT_FALSE(report.fused);
+    EXPECT_EQ(learner.model().frames_fused(), fused);
+  }
   const Image<std::uint32_t> all_robot(kK.width, kK.height, 1u);
   for (int s = 0; s < 3; ++s) {
     const Frame hidden = render(camera, start);
