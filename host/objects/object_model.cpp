@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "host/core/gpu_image.h"
+#include "host/mesh/marching_cubes.h"
 #include "host/objects/object_pixels.h"
 
 namespace slamm::objects {
@@ -106,6 +107,8 @@ ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
   if (n > 0) p.centroid /= n;
   return p;
 }
+
+Mesh ObjectModel::mesh() const { return marching_cubes(download(), 0.0f, config_.mesh_min_weight); }
 
 Image<float> ObjectModel::predicted_gray() const {
   return download_image<float>(context_, reference_.level0().gray, intrinsics_.width, intrinsics_.height);

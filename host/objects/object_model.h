@@ -23,6 +23,7 @@
 #include "host/core/intrinsics.h"
 #include "host/core/pose.h"
 #include "host/core/tsdf_grid.h"
+#include "host/mesh/mesh.h"
 #include "host/slam/icp_tracker.h"
 #include "host/slam/preprocessor.h"
 #include "host/slam/raycaster.h"
@@ -48,6 +49,10 @@ struct ObjectModelConfig {
   double max_rotation_deg = 20;
   IcpParams icp = object_icp_params();
   PreprocessParams preprocess;
+  // The mesh keeps surface seen in more than this many frames: a table pixel just over the
+  // height threshold, fused once or twice, is speckle around the object, not its surface
+  // (faces seen only in discovery's ten frames are kept).
+  float mesh_min_weight = 2.0f;
 
   static IcpParams object_icp_params();
 };
@@ -97,6 +102,8 @@ class ObjectModel {
   Image<float> predicted_gray() const;
   int frames_fused() const noexcept { return frames_fused_; }
   TsdfGrid download() const { return volume_.download(context_); }
+  // The model's surface in its own frame (marching cubes, config.mesh_min_weight).
+  Mesh mesh() const;
 
  private:
   ObjectFrameReport upload(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba, const cv::Mat1b& mask);

@@ -87,7 +87,7 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
                             const std::string& failure, const cv::Mat3b& live, const sim::Scene& scene,
                             const std::vector<sim::Pose>& truth, const Pose& sim_from_slam) {
   nlohmann::json j{{"id", id}, {"candidate", candidate.id}, {"name_gt", name_gt}, {"verified", true}, {"action", "poke"}};
-  const Mesh mesh = learner ? marching_cubes(learner->model().download()) : Mesh{};
+  const Mesh mesh = learner ? learner->model().mesh() : Mesh{};
   if (mesh.empty()) {
     j["learned"] = false;
     j["failure"] = learner ? "the model has no surface" : failure;

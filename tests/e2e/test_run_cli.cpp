@@ -59,16 +59,15 @@ TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheet) {
   }
   EXPECT_EQ(learned, objects);
   // The models' shapes against the true primitives. Issue 6 asks for every model at most 3 mm;
-  // today the two boxes, which turn while the hand hides them, end at 7-10 mm (one tracked
-  // through the turn but fused a few frames at a wrong pose, one lost), the other four at
-  // 0.8-1.9 mm. What holds: most models within 3 mm, none beyond 15 mm.
+  // today the blue box, lost under the hand while it turns and never re-acquired, ends at
+  // 5.6 mm, the other five at 0.3-1.8 mm. What holds: five models within 3 mm, none beyond 10.
   int within = 0;
   for (const auto& o : report["objects"]) {
     const double e = o["surface_error_mm"];
     within += e <= 3.0;
-    EXPECT_LT(e, 15.0) << o["name_gt"];
+    EXPECT_LT(e, 10.0) << o["name_gt"];
   }
-  EXPECT_GE(within, 4) << report.dump(1);
+  EXPECT_GE(within, 5) << report.dump(1);
   ASSERT_EQ(report["rejected"].size(), 1u);
   EXPECT_EQ(report["rejected"][0]["truth"], "white_paper");
 }

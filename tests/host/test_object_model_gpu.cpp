@@ -12,7 +12,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "host/mesh/marching_cubes.h"
 #include "host/objects/object_learner.h"
 #include "host/objects/object_pixels.h"
 #include "robot/sim/shape_sdf.h"
@@ -199,7 +198,7 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
   const Pose estimate = learner.model().world_from_object();
   EXPECT_LT(corner_error(estimate, start, truth), 0.003) << "the farthest corner, m";
 
-  const Mesh mesh = marching_cubes(learner.model().download());
+  const Mesh mesh = learner.model().mesh();
   ASSERT_GT(mesh.vertex_count(), 500u);
   double sum = 0;
   for (const auto& v : mesh.positions) {
