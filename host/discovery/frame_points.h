@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "host/core/back_projection.h"
 #include "host/core/intrinsics.h"
 #include "host/discovery/video_segmentation.h"
 
@@ -14,8 +15,7 @@ namespace slamm::discovery {
 inline std::optional<Eigen::Vector3d> world_point(const DiscoveryFrame& frame, const Intrinsics& k, int x, int y) {
   const double z = double{frame.depth(y, x)};
   if (!(z > 0)) return std::nullopt;
-  const Eigen::Vector3d camera((x - double{k.cx}) / double{k.fx} * z, (y - double{k.cy}) / double{k.fy} * z, z);
-  return frame.T_wc * camera;
+  return frame.T_wc * camera_point(k, x, y, z);
 }
 
 }  // namespace slamm::discovery

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <stdexcept>
 
+#include "host/core/back_projection.h"
 #include "host/objects/mask_image.h"
 
 namespace slamm::objects {
@@ -60,13 +61,11 @@ bool ObjectLearner::reacquire(const LearnerFrame& frame, const Image<std::uint32
   }
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   double count = 0;
-  const Intrinsics& k = intrinsics_;
   for (int y = 0; y < found.rows; ++y) {
     for (int x = 0; x < found.cols; ++x) {
       if (blobs(y, x) != best) continue;
       const double z = frame.depth->at(x, y) * static_cast<double>(config_.pixels.depth_scale);
-      c += Eigen::Vector3d((x - static_cast<double>(k.cx)) / static_cast<double>(k.fx) * z,
-                           (y - static_cast<double>(k.cy)) / static_cast<double>(k.fy) * z, z);
+      c += camera_point(intrinsics_, x, y, z);
       ++count;
     }
   }
@@ -98,13 +97,12 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
     prediction = model_.predict(frame.world_from_camera);
     if (found) last_mask_ = pixels_in(prediction.silhouette);
   }
-  const cv::Mat1b& silhouette = prediction.silhouette;
-  const bool visible = cv::countNonZero(last_mask_) >=
-                       config_.min_visible_share * cv::countNonZero(prediction.silhouette);
+  const int predicted_pixels = cv::countNonZero(prediction.silhouette);
+  const bool visible = cv::countNonZero(last_mask_) >= config_.min_visible_share * predicted_pixels;
   ObjectFrameReport report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera,
                                                    visible, found ? config_.reacquired_motion_scale : 1.0);
   spdlog::debug("object learner: silhouette {} px, object {} px, tracked {} ({:.0f} % inliers) {}",
-                cv::countNonZero(silhouette), report.pixels, report.tracked, 100 * report.inlier_share, report.failure);
+                predicted_pixels, report.pixels, report.tracked, 100 * report.inlier_share, report.failure);
   (report.tracked ? frames_tracked_ : frames_lost_) += 1;
   lost_streak_ = report.tracked ? 0 : lost_streak_ + 1;
   if (report.tracked) last_tracked_ = model_.world_from_object();

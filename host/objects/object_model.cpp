@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "host/core/back_projection.h"
 #include "host/core/gpu_image.h"
 #include "host/mesh/marching_cubes.h"
 #include "host/objects/object_pixels.h"
@@ -92,15 +93,13 @@ ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
       download_image<float>(context_, reference_.level0().depth, intrinsics_.width, intrinsics_.height);
   Prediction p;
   p.silhouette = cv::Mat1b(depth.height, depth.width, std::uint8_t{0});
-  const Intrinsics& k = intrinsics_;
   double n = 0;
   for (int y = 0; y < depth.height; ++y) {
     for (int x = 0; x < depth.width; ++x) {
       const double z = depth.at(x, y);
       if (!(z > 0)) continue;
       p.silhouette(y, x) = 255;
-      p.centroid += Eigen::Vector3d((x - static_cast<double>(k.cx)) / static_cast<double>(k.fx) * z,
-                                    (y - static_cast<double>(k.cy)) / static_cast<double>(k.fy) * z, z);
+      p.centroid += camera_point(intrinsics_, x, y, z);
       ++n;
     }
   }
@@ -155,14 +154,9 @@ ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth,
   if (!predicted_) throw std::logic_error("ObjectModel::track_and_fuse needs predict() at the frame's pose first");
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
-  TrackingPyramid live;
-  for (std::size_t l = 0; l < 3; ++l) {
-    const auto& level = preprocessor_.level(static_cast<int>(l));
-    live[l] = {&level.vertex, &level.normal, &level.intensity, level.intrinsics};
-  }
   // The camera stands still in the world; the object moves: E estimates the camera in the
   // object's frame, from the prediction (where the object was in the last frame).
-  const TrackResult r = tracker_.track(stream_, live, reference_.tracking(), predicted_object_from_camera_,
+  const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), predicted_object_from_camera_,
                                        predicted_object_from_camera_);
   report.gpu_ms += r.gpu_ms;
   report.inlier_share = r.inlier_ratio * intrinsics_.width * intrinsics_.height / report.pixels;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "host/core/back_projection.h"
+
 namespace slamm::objects {
 
 cv::Mat1b object_pixels(const Image<std::uint16_t>& depth, const Intrinsics& k, const Pose& world_from_camera,
@@ -26,9 +28,7 @@ cv::Mat1b object_pixels(const Image<std::uint16_t>& depth, const Intrinsics& k, 
       const std::uint16_t raw = depth.at(x, y);
       if (raw == 0) continue;
       const double z = raw * static_cast<double>(params.depth_scale);
-      const Eigen::Vector3d p((x - static_cast<double>(k.cx)) / static_cast<double>(k.fx) * z,
-                              (y - static_cast<double>(k.cy)) / static_cast<double>(k.fy) * z, z);
-      if (n_c.dot(p) - d_c > params.min_height) m[x] = 255;
+      if (n_c.dot(camera_point(k, x, y, z)) - d_c > params.min_height) m[x] = 255;
     }
   }
   return mask;

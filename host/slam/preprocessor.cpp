@@ -101,4 +101,13 @@ void Preprocessor::record(engine::Stream& s) const {
   s.barrier();
 }
 
+TrackingPyramid Preprocessor::tracking() const {
+  TrackingPyramid p;
+  for (std::size_t l = 0; l < p.size(); ++l) {
+    const PyramidLevel& level = levels_.at(l);
+    p[l] = {&level.vertex, &level.normal, &level.intensity, level.intrinsics};
+  }
+  return p;
+}
+
 }  // namespace slamm

@@ -12,6 +12,7 @@
 #include "engine/stream.h"
 #include "host/core/image.h"
 #include "host/core/intrinsics.h"
+#include "host/slam/icp_tracker.h"
 #include "host/slam/preprocess_kernels.h"
 #include "host/slam/preprocess_params.h"
 
@@ -45,6 +46,8 @@ class Preprocessor {
   const engine::Buffer& rgba() const noexcept { return rgba_; }  // the frame's colour, RGBA8
   const PyramidLevel& level(int i) const { return levels_.at(static_cast<std::size_t>(i)); }
   int level_count() const noexcept { return static_cast<int>(levels_.size()); }
+  // The pyramid's vertex, normal and intensity maps as E reads the live frame.
+  TrackingPyramid tracking() const;
 
  private:
   Intrinsics intrinsics_;

@@ -31,15 +31,6 @@ SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, con
   stream_.submit_and_wait();
 }
 
-TrackingPyramid SceneSlam::live_pyramid() const {
-  TrackingPyramid p;
-  for (std::size_t l = 0; l < 3; ++l) {
-    const auto& level = preprocessor_.level(static_cast<int>(l));
-    p[l] = {&level.vertex, &level.normal, &level.intensity, level.intrinsics};
-  }
-  return p;
-}
-
 FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                                      const Pose* known_pose, Fusion fusion) {
   const auto start = std::chrono::steady_clock::now();
@@ -54,7 +45,7 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
 
   // E: against the model as seen from the last pose. The first frame has no model yet.
   if (fused_ > 0) {
-    const TrackResult r = tracker_.track(stream_, live_pyramid(), reference_.tracking(), pose_, pose_);
+    const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), pose_, pose_);
     report.track_ms = r.gpu_ms;
     report.tracked = r.ok;
     report.failure = r.failure;

@@ -73,8 +73,6 @@ class SceneSlam {
   const Preprocessor& live() const noexcept { return preprocessor_; }
 
  private:
-  TrackingPyramid live_pyramid() const;
-
   SceneSlamConfig config_;
   Preprocessor preprocessor_;
   TsdfVolume volume_;
