@@ -71,14 +71,13 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
   table.normal = scene.table.T_world_table.linear().col(2);
   table.offset = table.normal.dot(scene.table.T_world_table.translation());
 
-  nlohmann::json rows = nlohmann::json::array();
-  double first_object_ms = 0;
-  for (const int n : {0, 1, 2, 4, 8}) {
+  // Wall-clock ms per watched frame of the scene and n object learners.
+  const auto measure = [&](int n, const objects::ObjectLearnerConfig& learner_config) {
     std::deque<objects::ObjectLearner> learners;  // not movable (they own GPU streams)
     for (int i = 0; i < n; ++i) {
       const auto o = static_cast<std::size_t>(i) % scene.objects.size();  // 8 > 6 objects: some twice
       const OrientedBox box = object_box(scene.objects[o], state.object_poses[o]);
-      learners.emplace_back(context, k, box, table);
+      learners.emplace_back(context, k, box, table, learner_config);
       const auto footprint = box_footprint(box, camera, k);
       cv::Mat1i label(k.height, k.width, 0);
       if (footprint) label.setTo(1, *footprint);
@@ -93,7 +92,12 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
       for (auto& l : learners) l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask);
       ms.push_back(ms_since(start));
     }
-    const Summary s = summarize(ms);
+    return summarize(ms);
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  double first_object_ms = 0;
+  for (const int n : {0, 1, 2, 4, 8}) {
+    const Summary s = measure(n, {});
     if (n == 1) first_object_ms = s.median - rows[0]["median_ms"].get<double>();
     const double scene_ms = rows.empty() ? s.median : rows[0]["median_ms"].get<double>();
     const double per_extra = n > 1 ? (s.median - scene_ms - first_object_ms) / (n - 1) : 0;
@@ -105,8 +109,21 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
     rows.push_back({{"objects", n}, {"median_ms", s.median}, {"min_ms", s.min}, {"max_ms", s.max},
                     {"extra_object_over_first", n > 1 ? per_extra / first_object_ms : 0.0}});
   }
-  report["learning"] = {{"frames", frames}, {"width", k.width}, {"height", k.height}, {"rows", rows},
-                        {"first_object_ms", first_object_ms}};
+  // The baseline of the object's window: one object processed in whole frames.
+  objects::ObjectLearnerConfig whole;
+  whole.model.windowed = false;
+  const Summary w = measure(1, whole);
+  const double whole_ms = w.median - rows[0]["median_ms"].get<double>();
+  fmt::print("{:<20} {:>10.1f} ms per frame median ({:.1f} min, {:.1f} max); the object {:.1f} ms, {:.1f}x its "
+             "window's {:.1f}\n",
+             "learn_1_whole_frame", w.median, w.min, w.max, whole_ms, whole_ms / first_object_ms, first_object_ms);
+  report["learning"] = {{"frames", frames},
+                        {"width", k.width},
+                        {"height", k.height},
+                        {"rows", rows},
+                        {"first_object_ms", first_object_ms},
+                        {"one_object_whole_frames", {{"median_ms", w.median}, {"min_ms", w.min}, {"max_ms", w.max},
+                                                     {"object_ms", whole_ms}}}};
 }
 
 }  // namespace slamm::app

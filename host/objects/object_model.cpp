@@ -11,6 +11,8 @@
 #include "host/mesh/marching_cubes.h"
 #include "host/objects/object_pixels.h"
 
+#include <opencv2/imgproc.hpp>
+
 namespace slamm::objects {
 namespace {
 
@@ -77,6 +79,31 @@ ObjectModel::ObjectModel(engine::Context& context, const Intrinsics& intrinsics,
   stream_.submit_and_wait();
 }
 
+PixelWindow ObjectModel::volume_window(const Pose& object_from_camera) const {
+  const Pose camera_from_volume = object_from_camera.inverse() * volume_.config().world_from_volume;
+  const double side = volume_.config().side;
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d p = camera_from_volume * Eigen::Vector3d((c & 1) * side, (c >> 1 & 1) * side, (c >> 2 & 1) * side);
+    // A corner at or behind the camera's plane projects nowhere useful: cast the whole image.
+    if (p.z() < 0.05) return full_window(intrinsics_);
+    const double u = double{intrinsics_.fx} * p.x() / p.z() + double{intrinsics_.cx};
+    const double v = double{intrinsics_.fy} * p.y() / p.z() + double{intrinsics_.cy};
+    x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, v), y1 = std::max(y1, v);
+  }
+  // Multiples of 8: the three pyramid levels halve exactly, and the packed depth has whole words.
+  return aligned_window(x0, y0, x1, y1, config_.window_margin_px, 8, intrinsics_);
+}
+
+void ObjectModel::use_window(const PixelWindow& window) {
+  window_ = config_.windowed ? window : full_window(intrinsics_);
+  if (window.empty()) return;
+  const Intrinsics k = in_window(intrinsics_, window);
+  preprocessor_.set_window(k);
+  reference_.set_window(k);
+  integrator_.set_window(k);
+}
+
 void ObjectModel::place(const Pose& world_from_object) {
   world_from_object_ = world_from_object;
   predicted_ = false;
@@ -85,21 +112,23 @@ void ObjectModel::place(const Pose& world_from_object) {
 ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
   if (frames_fused_ == 0) return {};
   predicted_object_from_camera_ = world_from_object_.inverse() * world_from_camera;
+  predicted_ = true;
+  Prediction p;
+  p.silhouette = cv::Mat1b(intrinsics_.height, intrinsics_.width, std::uint8_t{0});
+  use_window(volume_window(predicted_object_from_camera_));
+  if (window_.empty()) return p;  // out of view: nothing to see
   stream_.begin();
   reference_.record(stream_, raycaster_, volume_, predicted_object_from_camera_);
   stream_.submit_and_wait();
-  predicted_ = true;
-  const Image<float> depth =
-      download_image<float>(context_, reference_.level0().depth, intrinsics_.width, intrinsics_.height);
-  Prediction p;
-  p.silhouette = cv::Mat1b(depth.height, depth.width, std::uint8_t{0});
+  const Image<float> depth = download_image<float>(context_, reference_.level0().depth, window_.width, window_.height);
   double n = 0;
   for (int y = 0; y < depth.height; ++y) {
     for (int x = 0; x < depth.width; ++x) {
       const double z = depth.at(x, y);
       if (!(z > 0)) continue;
-      p.silhouette(y, x) = 255;
-      p.centroid += camera_point(intrinsics_, x, y, z);
+      const int u = window_.x + x, v = window_.y + y;
+      p.silhouette(v, u) = 255;
+      p.centroid += camera_point(intrinsics_, u, v, z);
       ++n;
     }
   }
@@ -110,18 +139,29 @@ ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
 Mesh ObjectModel::mesh() const { return marching_cubes(download(), 0.0f, config_.mesh_min_weight); }
 
 Image<float> ObjectModel::predicted_gray() const {
-  return download_image<float>(context_, reference_.level0().gray, intrinsics_.width, intrinsics_.height);
+  Image<float> full(intrinsics_.width, intrinsics_.height, 0.0f);
+  if (window_.empty()) return full;
+  const auto gray = download_image<float>(context_, reference_.level0().gray, window_.width, window_.height);
+  for (int y = 0; y < gray.height; ++y) {
+    for (int x = 0; x < gray.width; ++x) full.at(window_.x + x, window_.y + y) = gray.at(x, y);
+  }
+  return full;
 }
 
 ObjectFrameReport ObjectModel::upload(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                                       const cv::Mat1b& mask) {
   ObjectFrameReport report;
-  report.pixels = cv::countNonZero(mask);
+  if (window_.empty()) {
+    report.failure = "out of view";
+    return report;
+  }
+  const cv::Rect box(window_.x, window_.y, window_.width, window_.height);
+  report.pixels = cv::countNonZero(mask(box));
   if (report.pixels < config_.min_pixels) {
     report.failure = fmt::format("{} object pixels (fewer than {})", report.pixels, config_.min_pixels);
     return report;
   }
-  preprocessor_.upload(masked_depth(depth, mask), rgba);
+  preprocessor_.upload(crop(masked_depth(depth, mask), window_), crop(rgba, window_));
   stream_.begin();
   preprocessor_.record(stream_);
   stream_.submit_and_wait();
@@ -140,6 +180,9 @@ void ObjectModel::record_fusion(const Pose& object_from_camera) {
 
 ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                                     const cv::Mat1b& mask, const Pose& world_from_camera) {
+  // The object stands still in these frames: the window is around its pixels.
+  const cv::Rect r = cv::boundingRect(mask);
+  use_window(aligned_window(r.x, r.y, r.x + r.width - 1, r.y + r.height - 1, config_.window_margin_px, 8, intrinsics_));
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
   record_fusion(world_from_object_.inverse() * world_from_camera);
@@ -159,7 +202,7 @@ ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth,
   const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), predicted_object_from_camera_,
                                        predicted_object_from_camera_);
   report.gpu_ms += r.gpu_ms;
-  report.inlier_share = r.inlier_ratio * intrinsics_.width * intrinsics_.height / report.pixels;
+  report.inlier_share = r.inliers / report.pixels;
   if (!r.ok) {
     report.failure = r.failure;
     return report;

@@ -10,7 +10,9 @@
 //
 // The masked pixels are the frame with every other pixel's depth set to "no reading", run
 // through the object's own preprocessor: the pyramid, the tracker and fusion then see nothing
-// but the object, with no mask plumbing in any shader.
+// but the object, with no mask plumbing in any shader. All of it runs in a window of the image
+// around the object (the model's volume as the camera sees it at the predicted pose): an
+// object of 2 % of the image costs about 2 % of a whole frame's preprocessing and ICP.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +23,7 @@
 #include "engine/stream.h"
 #include "host/core/image.h"
 #include "host/core/intrinsics.h"
+#include "host/core/pixel_window.h"
 #include "host/core/pose.h"
 #include "host/core/tsdf_grid.h"
 #include "host/mesh/mesh.h"
@@ -47,6 +50,10 @@ struct ObjectModelConfig {
   // of the object swings the camera by its distance times the angle: it is off for objects.
   double max_translation = 0.05;     // metres: 1 m/s at 20 Hz
   double max_rotation_deg = 20;
+  // Pixels around the projected volume in the window the object is processed in (its mask is
+  // the predicted silhouette inflated by the learner, which stays inside the volume's outline).
+  int window_margin_px = 16;
+  bool windowed = true;  // false: whole frames (the benchmark's baseline)
   IcpParams icp = object_icp_params();
   PreprocessParams preprocess;
   // The mesh keeps surface seen in more than this many frames: a table pixel just over the
@@ -97,8 +104,10 @@ class ObjectModel {
                                    double motion_scale = 1.0);
 
   const Pose& world_from_object() const noexcept { return world_from_object_; }
+  // The image window of the last predict() or fuse() (empty: the volume is out of view).
+  const PixelWindow& window() const noexcept { return window_; }
   const TsdfVolume& volume() const noexcept { return volume_; }
-  // The Phong-shaded gray of the last predict() (for figures).
+  // The Phong-shaded gray of the last predict() (for figures; the whole image, 0 outside the window).
   Image<float> predicted_gray() const;
   int frames_fused() const noexcept { return frames_fused_; }
   TsdfGrid download() const { return volume_.download(context_); }
@@ -107,6 +116,9 @@ class ObjectModel {
 
  private:
   ObjectFrameReport upload(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba, const cv::Mat1b& mask);
+  // The window around the model's volume seen from object_from_camera.
+  PixelWindow volume_window(const Pose& object_from_camera) const;
+  void use_window(const PixelWindow& window);
   void record_fusion(const Pose& object_from_camera);
 
   engine::Context& context_;
@@ -120,6 +132,7 @@ class ObjectModel {
   ReferencePyramid reference_;
   engine::Stream stream_;
   Pose world_from_object_ = Pose::Identity();
+  PixelWindow window_;
   Pose predicted_object_from_camera_ = Pose::Identity();
   bool predicted_ = false;
   int frames_fused_ = 0;

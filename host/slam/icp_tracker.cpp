@@ -86,6 +86,7 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
     }
   }
   const Intrinsics& k0 = live[0].intrinsics;
+  result.inliers = last.inliers;
   result.inlier_ratio = last.inliers / (static_cast<double>(k0.width) * k0.height);
   result.rms_error = last.inliers > 0 ? std::sqrt(last.error / last.inliers) : 0;
   // Re-projected onto SO(3): this estimate is the next frame's reference pose, and without

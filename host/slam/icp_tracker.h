@@ -32,6 +32,7 @@ struct TrackResult {
   Pose world_from_live = Pose::Identity();  // the estimate (the guess when !ok)
   std::string failure;                      // why not ok
   double inlier_ratio = 0;                  // level-0 inliers / level-0 pixels
+  double inliers = 0;                       // level-0 inliers
   double rms_error = 0;                     // scaled residuals, level 0, last iteration
   int iterations = 0;
   double gpu_ms = 0;                        // device time of the reductions

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "host/core/pixel_window.h"
+
 namespace slamm {
 namespace {
 
@@ -23,7 +25,8 @@ Buffer device_buffer(engine::Context& c, std::uint64_t bytes, const std::string&
 
 Preprocessor::Preprocessor(engine::Context& context, const Intrinsics& intrinsics,
                            const PreprocessParams& params)
-    : intrinsics_(intrinsics),
+    : capacity_(intrinsics),
+      intrinsics_(intrinsics),
       params_(params),
       kernels_(context),
       raw_upload_(context, packed_depth_bytes(pixels(intrinsics)), MemoryIntent::Upload, "raw depth upload"),
@@ -44,6 +47,12 @@ Preprocessor::Preprocessor(engine::Context& context, const Intrinsics& intrinsic
                        device_buffer(context, n * 16, fmt::format("vertex L{}", l)),
                        device_buffer(context, n * 16, fmt::format("normal L{}", l))});
   }
+}
+
+void Preprocessor::set_window(const Intrinsics& window) {
+  check_window(window, capacity_, "preprocess");
+  intrinsics_ = window;
+  for (std::size_t l = 0; l < levels_.size(); ++l) levels_[l].intrinsics = window.level(static_cast<int>(l));
 }
 
 void Preprocessor::upload(const Image<std::uint16_t>& raw_depth, const Image<std::uint32_t>& rgba) {

@@ -31,7 +31,11 @@ class Preprocessor {
   Preprocessor(engine::Context& context, const Intrinsics& intrinsics,
                const PreprocessParams& params = {});
 
-  // Copies a frame into the stage's upload buffers. Sizes must match the intrinsics.
+  // From now on the stage processes a window of the camera's image (in_window(), no larger than
+  // the intrinsics it was made for; full_window() goes back to whole frames).
+  void set_window(const Intrinsics& window);
+  // Copies a frame into the stage's upload buffers. Sizes must match the intrinsics (the
+  // window's, after set_window).
   void upload(const Image<std::uint16_t>& raw_depth, const Image<std::uint32_t>& rgba);
   // Records the whole stage (upload copies, every kernel, barriers, one timing scope per kernel
   // and level). Outputs are ready after the stream's next barrier or submit.
@@ -50,7 +54,8 @@ class Preprocessor {
   TrackingPyramid tracking() const;
 
  private:
-  Intrinsics intrinsics_;
+  Intrinsics capacity_;    // what the buffers were made for
+  Intrinsics intrinsics_;  // what they hold now
   PreprocessParams params_;
   PreprocessKernels kernels_;
   engine::Buffer raw_upload_;

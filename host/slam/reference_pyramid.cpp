@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "host/core/pixel_window.h"
+
 namespace slamm {
 namespace {
 
@@ -17,7 +19,7 @@ engine::Buffer level_buffer(engine::Context& c, const Intrinsics& k, std::uint64
 
 ReferencePyramid::ReferencePyramid(engine::Context& context, const Intrinsics& level0,
                                    const PreprocessParams& params)
-    : params_(params), kernels_(context), cast_(context, level0) {
+    : params_(params), kernels_(context), capacity_(level0), cast_(context, level0) {
   validate(params);
   if (params.levels != 3) {
     throw std::invalid_argument(fmt::format("reference pyramid: E tracks over 3 levels, not {}", params.levels));
@@ -29,6 +31,12 @@ ReferencePyramid::ReferencePyramid(engine::Context& context, const Intrinsics& l
                        level_buffer(context, k, 16, fmt::format("reference vertex L{}", l)),
                        level_buffer(context, k, 16, fmt::format("reference normal L{}", l))});
   }
+}
+
+void ReferencePyramid::set_window(const Intrinsics& window) {
+  check_window(window, capacity_, "reference pyramid");
+  cast_.intrinsics = window;
+  for (std::size_t l = 0; l < coarse_.size(); ++l) coarse_[l].intrinsics = window.level(static_cast<int>(l) + 1);
 }
 
 void ReferencePyramid::record(engine::Stream& s, const Raycaster& raycaster, const TsdfVolume& volume,

@@ -30,6 +30,9 @@ class ReferencePyramid {
   void record(engine::Stream& stream, const Raycaster& raycaster, const TsdfVolume& volume,
               const Pose& world_from_camera, ViewRange range = {}) const;
 
+  // Casts into a window of the camera from now on (see Preprocessor::set_window).
+  void set_window(const Intrinsics& window);
+
   TrackingPyramid tracking() const;
   // Level 0, the full-resolution virtual view (depth, colour, Phong gray for figures).
   const RaycastMaps& level0() const noexcept { return cast_; }
@@ -41,6 +44,7 @@ class ReferencePyramid {
   };
   PreprocessParams params_;
   PreprocessKernels kernels_;
+  Intrinsics capacity_;
   RaycastMaps cast_;
   std::vector<Level> coarse_;  // levels 1 .. params.levels - 1
 };

@@ -1,5 +1,6 @@
 #include "host/slam/tsdf_integrator.h"
 
+#include "host/core/pixel_window.h"
 #include "slamm_shaders/registry.h"
 
 namespace slamm {
@@ -18,13 +19,19 @@ std::uint64_t tile_count(const Intrinsics& k) {
 }  // namespace
 
 TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
-    : intrinsics_(intrinsics),
+    : capacity_(intrinsics),
+      intrinsics_(intrinsics),
       tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
                            sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
+
+void TsdfIntegrator::set_window(const Intrinsics& window) {
+  check_window(window, capacity_, "fusion");
+  intrinsics_ = window;
+}
 
 void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
                             const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask,

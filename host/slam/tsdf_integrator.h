@@ -21,12 +21,16 @@ class TsdfIntegrator {
   // Sized for images of the given intrinsics.
   TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics);
 
+  // Fuses images of a window of the camera from now on (see Preprocessor::set_window).
+  void set_window(const Intrinsics& window);
+
   // Records fusion into `volume` (timing scopes "integrate_cull" and "integrate").
   void record(engine::Stream& stream, const TsdfVolume& volume, const engine::Buffer& depth,
               const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask, const Pose& world_from_camera,
               ViewRange range = {}) const;
 
  private:
+  Intrinsics capacity_;
   Intrinsics intrinsics_;
   engine::Kernel tiles_;
   engine::Kernel cull_;

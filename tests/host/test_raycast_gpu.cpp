@@ -12,6 +12,7 @@
 
 #include "engine/stream.h"
 #include "host/core/gpu_image.h"
+#include "host/core/pixel_window.h"
 #include "host/slam/preprocess_reference.h"
 #include "host/slam/raycaster.h"
 #include "host/slam/reference_pyramid.h"
@@ -178,6 +179,62 @@ TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
     EXPECT_EQ(bad, 0u) << "level " << l;
     fine = coarse;
   }
+}
+
+TEST_F(RaycastGpu, AWindowOfTheViewCastsThoseRaysOfTheWholeView) {
+  // An object's window (ObjectModel): the same rays as the whole view's, so the same maps, and
+  // the coarse levels the same blocks of them.
+  std::optional<TsdfVolume> volume;
+  random_volume(volume);
+  const PreprocessParams params;
+  const ReferencePyramid whole(context(), kK, params);
+  ReferencePyramid windowed(context(), kK, params);
+  const Pose pose = random_camera();
+  engine::Stream s(context());
+  s.begin();
+  whole.record(s, raycaster, *volume, pose);
+  s.submit_and_wait();
+  const auto all = read_back(context(), whole.level0());
+  // The window (corner a multiple of 8) where the whole view sees most of the random scene.
+  PixelWindow w{0, 0, 72, 56};
+  std::size_t most = 0;
+  for (int y0 = 0; y0 + w.height <= kH; y0 += 8) {
+    for (int x0 = 0; x0 + w.width <= kW; x0 += 8) {
+      std::size_t n = 0;
+      for (int y = 0; y < w.height; ++y) {
+        for (int x = 0; x < w.width; ++x) n += all.depth.at(x0 + x, y0 + y) > 0;
+      }
+      if (n > most) most = n, w.x = x0, w.y = y0;
+    }
+  }
+  windowed.set_window(in_window(kK, w));
+  s.begin();
+  windowed.record(s, raycaster, *volume, pose);
+  s.submit_and_wait();
+  const auto part = read_back(context(), windowed.level0());
+  ASSERT_EQ(part.depth.width, w.width);
+  std::size_t hits = 0, bad = 0;
+  for (int y = 0; y < w.height; ++y) {
+    for (int x = 0; x < w.width; ++x) {
+      const float a = all.depth.at(w.x + x, w.y + y), b = part.depth.at(x, y);
+      hits += b > 0;
+      // The ray's direction is rounded differently ((x + corner - c) against (x - (c - corner))).
+      bad += std::abs(a - b) > 1e-4f || glm::distance(all.normal.at(w.x + x, w.y + y), part.normal.at(x, y)) > 1e-3f;
+    }
+  }
+  EXPECT_GT(hits, part.depth.size() / 6);
+  EXPECT_LE(bad, part.depth.size() / 200) << bad << " of " << part.depth.size() << " rays differ";
+  // Level 2: blocks of 4x4 level-0 pixels, the window's corner a multiple of 4 (8).
+  const TrackingLevel coarse_all = whole.tracking()[2];
+  const TrackingLevel coarse_part = windowed.tracking()[2];
+  ASSERT_EQ(coarse_part.intrinsics.width, w.width / 4);
+  const auto va = download_image<glm::vec4>(context(), *coarse_all.vertex, coarse_all.intrinsics.width, coarse_all.intrinsics.height);
+  const auto vp = download_image<glm::vec4>(context(), *coarse_part.vertex, coarse_part.intrinsics.width, coarse_part.intrinsics.height);
+  std::size_t coarse_bad = 0;
+  for (int y = 0; y < vp.height; ++y) {
+    for (int x = 0; x < vp.width; ++x) coarse_bad += glm::distance(va.at(w.x / 4 + x, w.y / 4 + y), vp.at(x, y)) > 1e-4f;
+  }
+  EXPECT_LE(coarse_bad, vp.size() / 50) << coarse_bad << " of " << vp.size() << " level-2 vertices differ";
 }
 
 TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {

@@ -10,6 +10,7 @@
 #include "engine/stream.h"
 #include "engine/transfer.h"
 #include "host/core/gpu_image.h"
+#include "host/core/pixel_window.h"
 #include "host/slam/tsdf_integrator.h"
 #include "host/slam/tsdf_reference.h"
 #include "host/slam/tsdf_volume.h"
@@ -72,8 +73,13 @@ class TsdfFusionGpu : public test::GpuTest {
     return b;
   }
 
-  // Fuses `frames` random frames into a random volume on both sides and compares.
-  void check(int n, const Image<std::uint32_t>* mask) {
+  // Fuses two random frames into a random volume on both sides and compares. With a window,
+  // the GPU fuses only the window's pixels (cropped images, the window's camera) and the
+  // reference the whole frame: both with depth only well inside the window (as an object's
+  // window has a margin around the object), since a voxel takes its colour from the pixel of
+  // the nearest surface point, which may lie a truncation band beside its own pixel.
+  void check(int n, const Image<std::uint32_t>* mask, const PixelWindow* window = nullptr) {
+    if (window) integrator.set_window(in_window(kK, *window));
     // A 1.2 m volume about 1.3 m in front of the camera, randomly turned, partly outside the view.
     const Pose world_from_camera = random_pose(rng, 0.3, 0.05);
     Pose world_from_volume = world_from_camera * Eigen::Translation3d(-0.5, -0.6, 0.7) * random_pose(rng, 0.4, 0.0);
@@ -85,14 +91,25 @@ class TsdfFusionGpu : public test::GpuTest {
     std::optional<engine::Buffer> mask_buffer;
     if (mask) mask_buffer.emplace(device_from(*mask, "mask"));
     for (int frame = 0; frame < 2; ++frame) {
-      const auto depth = test::random_depth_m(rng, kW, kH);
+      auto depth = test::random_depth_m(rng, kW, kH);
       const auto rgba = test::random_rgba(rng, kW, kH);
       const auto normals = test::random_normals(rng, kW, kH);
       const Pose pose = world_from_camera * random_pose(rng, 0.02, 0.02);
+      if (window) {
+        for (int y = 0; y < kH; ++y) {
+          for (int x = 0; x < kW; ++x) {
+            constexpr int kMargin = 24;  // a truncation band (0.125 m) at 1.3 m is 14 pixels, more at a slant
+            const bool inside = x >= window->x + kMargin && x < window->x + window->width - kMargin &&
+                                y >= window->y + kMargin && y < window->y + window->height - kMargin;
+            if (!inside) depth.at(x, y) = 0.0f;
+          }
+        }
+      }
       reference::integrate(cpu, depth, normals, rgba, mask, kK, pose);
-      const auto d = device_from(depth, "depth");
-      const auto nb = device_from(normals, "normals");
-      const auto c = device_from(rgba, "rgba");
+      const PixelWindow all = window ? *window : full_window(kK);
+      const auto d = device_from(crop(depth, all), "depth");
+      const auto nb = device_from(crop(normals, all), "normals");
+      const auto c = device_from(crop(rgba, all), "rgba");
       engine::Stream s(context());
       s.begin();
       integrator.record(s, volume, d, nb, c, mask_buffer ? &*mask_buffer : nullptr, pose);
@@ -116,7 +133,7 @@ class TsdfFusionGpu : public test::GpuTest {
     EXPECT_EQ(missing_regions, 0u);
     std::printf("[ fusion   ] n=%d: %zu voxels updated, %zu differ, %u of %u bricks kept\n", n, diff.changed, diff.bad,
                 volume.kept_bricks(context()), volume.bricks());
-    EXPECT_GT(diff.changed, cpu.count() / 50) << "the frames should update a fair share of the volume";
+    EXPECT_GT(diff.changed, cpu.count() / (window ? 200 : 50)) << "the frames should update a fair share of the volume";
     // Voxels whose projection lies within float rounding of a pixel boundary may pick the
     // neighbouring pixel on one side only: at most 0.1 % of the updated voxels.
     EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
@@ -131,6 +148,12 @@ TEST_F(TsdfFusionGpu, MaskRestrictsThePixelsThatContribute) {
     for (int x = 0; x < kW; ++x) mask.at(x, y) = (x > kW / 3 && x < 2 * kW / 3 && y > kH / 4) ? 1u : 0u;
   }
   check(48, &mask);
+}
+
+TEST_F(TsdfFusionGpu, AWindowOfTheImageFusesLikeTheWholeFrameWithNothingOutside) {
+  // An object's window: its corner and size multiples of 8, off the image's centre.
+  const PixelWindow window{8 + 8 * static_cast<int>(rng() % 4), 8 + 8 * static_cast<int>(rng() % 3), 96, 72};
+  check(48, nullptr, &window);
 }
 
 TEST_F(TsdfFusionGpu, ClearedVolumeFusedOnceFromAFlatWall) {
