@@ -2,12 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <functional>
+#include <thread>
 #include <optional>
 #include <deque>
 #include <vector>
 
 #include "host/core/stats.h"
+#include "host/core/worker_pool.h"
 #include "host/objects/object_learner.h"
 #include "host/pipeline/motion_watch.h"
 #include "host/sim/render_world.h"
@@ -71,8 +75,10 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
   table.normal = scene.table.T_world_table.linear().col(2);
   table.offset = table.normal.dot(scene.table.T_world_table.translation());
 
-  // Wall-clock ms per watched frame of the scene and n object learners.
-  const auto measure = [&](int n, const objects::ObjectLearnerConfig& learner_config) {
+  // Wall-clock ms per watched frame of the scene and n object learners, on `threads` workers.
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const auto measure = [&](int n, const objects::ObjectLearnerConfig& learner_config, int threads) {
+    WorkerPool pool(std::min(n, threads));
     std::deque<objects::ObjectLearner> learners;  // not movable (they own GPU streams)
     for (int i = 0; i < n; ++i) {
       const auto o = static_cast<std::size_t>(i) % scene.objects.size();  // 8 > 6 objects: some twice
@@ -89,7 +95,13 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
       const auto start = Clock::now();
       slam.view_frame(v.depth_mm, v.rgba, camera);
       const MotionSegmentation motion = watch.observe(slam, state.robot);
-      for (auto& l : learners) l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask);
+      // Each learner records and submits its own command buffers: one object's GPU work runs
+      // while another's host side reads back, solves and masks.
+      std::vector<std::function<void()>> tasks;
+      for (auto& l : learners) {
+        tasks.emplace_back([&] { l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask); });
+      }
+      pool.run_all(tasks);
       ms.push_back(ms_since(start));
     }
     return summarize(ms);
@@ -97,7 +109,7 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
   nlohmann::json rows = nlohmann::json::array();
   double first_object_ms = 0;
   for (const int n : {0, 1, 2, 4, 8}) {
-    const Summary s = measure(n, {});
+    const Summary s = measure(n, {}, cores);
     if (n == 1) first_object_ms = s.median - rows[0]["median_ms"].get<double>();
     const double scene_ms = rows.empty() ? s.median : rows[0]["median_ms"].get<double>();
     const double per_extra = n > 1 ? (s.median - scene_ms - first_object_ms) / (n - 1) : 0;
@@ -112,12 +124,22 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
   // The baseline of the object's window: one object processed in whole frames.
   objects::ObjectLearnerConfig whole;
   whole.model.windowed = false;
-  const Summary w = measure(1, whole);
+  const Summary w = measure(1, whole, 1);
   const double whole_ms = w.median - rows[0]["median_ms"].get<double>();
   fmt::print("{:<20} {:>10.1f} ms per frame median ({:.1f} min, {:.1f} max); the object {:.1f} ms, {:.1f}x its "
              "window's {:.1f}\n",
              "learn_1_whole_frame", w.median, w.min, w.max, whole_ms, whole_ms / first_object_ms, first_object_ms);
+  // The baseline of the worker pool: two objects one after another on the caller's thread.
+  const Summary serial = measure(2, {}, 1);
+  const double serial_extra = serial.median - rows[0]["median_ms"].get<double>() - first_object_ms;
+  fmt::print("{:<20} {:>10.1f} ms per frame median ({:.1f} min, {:.1f} max); the second object {:.1f} ms ({:.2f} of "
+             "the first's) without the pool's {} threads\n",
+             "learn_2_one_thread", serial.median, serial.min, serial.max, serial_extra, serial_extra / first_object_ms,
+             cores);
   report["learning"] = {{"frames", frames},
+                        {"threads", cores},
+                        {"two_objects_one_thread", {{"median_ms", serial.median}, {"min_ms", serial.min},
+                                                    {"max_ms", serial.max}}},
                         {"width", k.width},
                         {"height", k.height},
                         {"rows", rows},

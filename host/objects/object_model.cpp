@@ -97,8 +97,8 @@ PixelWindow ObjectModel::volume_window(const Pose& object_from_camera) const {
 
 void ObjectModel::use_window(const PixelWindow& window) {
   window_ = config_.windowed ? window : full_window(intrinsics_);
-  if (window.empty()) return;
-  const Intrinsics k = in_window(intrinsics_, window);
+  if (window_.empty()) return;
+  const Intrinsics k = in_window(intrinsics_, window_);
   preprocessor_.set_window(k);
   reference_.set_window(k);
   integrator_.set_window(k);
