@@ -1,5 +1,6 @@
 # Everything that drives the engine and everything CPU-side (DESIGN.md section 3).
 add_library(slamm_host STATIC
+  core/interrupt.cpp
   core/worker_pool.cpp
   core/pose.cpp
   core/stats.cpp

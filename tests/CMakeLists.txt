@@ -73,7 +73,8 @@ slamm_test(test_fuse_cli "e2e" e2e/test_fuse_cli.cpp)
 slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 # The whole loop on the default scene: minutes of simulated exploring and poking.
 slamm_test(test_run_cli "e2e,slow" e2e/test_run_cli.cpp)
-foreach(t test_mesh_export test_fuse_cli test_run_cli)
+slamm_test(test_run_interrupt "e2e,slow" e2e/test_run_interrupt.cpp)
+foreach(t test_mesh_export test_fuse_cli test_run_cli test_run_interrupt)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"
     SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "host/app/commands.h"
+#include "host/core/interrupt.h"
 #include "host/pipeline/run_job.h"
 
 namespace slamm::app {
@@ -16,7 +17,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--discovery-frames", o->discovery_frames, "K: exploration frames that discovery uses")
       ->capture_default_str();
   cmd->add_option("--resolution", o->resolution, "Voxels per side of the scene's TSDF")->capture_default_str();
-  cmd->callback([o] { run_loop(*o); });
+  cmd->callback([o] {
+    catch_interrupts();  // the loop stops between frames (run_loop checks), never mid-write
+    run_loop(*o);
+  });
 }
 
 }  // namespace slamm::app

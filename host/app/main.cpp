@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "host/app/commands.h"
+#include "host/core/interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"slamm: simultaneous localization, mapping and manipulation on Vulkan compute"};
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const slamm::Interrupted& e) {
+    std::fprintf(stderr, "slamm: %s; the files written so far are complete\n", e.what());
+    return 130;  // the shell's status for a SIGINT
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slamm: error: %s\n", e.what());
     return 1;

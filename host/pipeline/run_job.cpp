@@ -12,6 +12,7 @@
 
 #include "engine/context.h"
 #include "host/core/input_error.h"
+#include "host/core/interrupt.h"
 #include "host/core/stats.h"
 #include "host/pipeline/summary_json.h"
 #include "host/discovery/candidates.h"
@@ -168,6 +169,7 @@ void run_loop(const RunOptions& o) {
   std::fflush(stdout);
   const auto explore_start = Clock::now();
   for (int i = 0; i < o.explore_frames; ++i) {
+    stop_if_interrupted(fmt::format("while exploring (frame {})", i));
     session.step([&](const SimRecord& r) {
       const SimFrame& f = *r.frame;
       if (!slam) {
@@ -243,6 +245,7 @@ void run_loop(const RunOptions& o) {
   // Face the table (head pan 0), then keep the head still: every window sees one view.
   session.look(0.0);
   for (int idle = 0; idle < 2;) {
+    stop_if_interrupted("while turning the head to the table");
     session.step([&](const SimRecord& r) { ex.trajectory.push_back({r.time, ex.slam_from_head * r.frame->T_world_camera}); });
     ++frame;
     idle = session.idle() ? idle + 1 : 0;
@@ -272,6 +275,7 @@ void run_loop(const RunOptions& o) {
     int idle_frames = 0, frames_in_window = 0;
     double best_share = -1;
     while (idle_frames < o.settle_frames && frames_in_window < o.max_manipulation_frames) {
+      stop_if_interrupted(fmt::format("while watching {} (frame {})", estimates[i].name, frame));
       session.step([&](const SimRecord& r) {
         const auto t0 = Clock::now();
         const SimFrame& f = *r.frame;
