@@ -74,7 +74,10 @@ slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 # The whole loop on the default scene: minutes of simulated exploring and poking.
 slamm_test(test_run_cli "e2e,slow" e2e/test_run_cli.cpp)
 slamm_test(test_run_interrupt "e2e,slow" e2e/test_run_interrupt.cpp)
-foreach(t test_mesh_export test_fuse_cli test_run_cli test_run_interrupt)
+# The whole loop on the second scene (assets/scenes/workbench.json).
+slamm_test(test_run_workbench "e2e,slow" e2e/test_run_workbench.cpp)
+target_compile_definitions(test_run_workbench PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(t test_mesh_export test_fuse_cli test_run_cli test_run_interrupt test_run_workbench)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"
     SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/e2e/run_expectations.h"
 #include "tests/support/temp_dir.h"
 
 namespace slamm {
@@ -52,9 +53,7 @@ TEST(RunInterrupt, CtrlCAfterTheFirstModelLeavesOnlyWholeFiles) {
     EXPECT_NE(name.front(), '.') << "a temporary was left: " << e.path();
     if (e.path().extension() != ".glb") continue;
     ++models;
-    const std::string validate = std::string("'") + SLAMM_NODE + "' '" + SLAMM_VALIDATE_GLTF + "' '" +
-                                 e.path().string() + "' > /dev/null";
-    EXPECT_EQ(std::system(validate.c_str()), 0) << e.path() << " fails the Khronos glTF validator";
+    test::expect_valid_glb(e.path());
   }
   EXPECT_GE(models, 1);
 }

@@ -133,6 +133,16 @@ TEST(SceneDescription, TheEmbeddedSceneIsTheAssetFile) {
   }
 }
 
+TEST(SceneDescription, TheSecondSceneLoadsWithItsObjectsOnTheBench) {
+  // assets/scenes/workbench.json (the e2e test's second scene): six objects, one decal, all
+  // resting on the table top.
+  const Scene s = load_scene(SLAMM_SOURCE_DIR "/assets/scenes/workbench.json");
+  EXPECT_NE(s.source.find("workbench.json"), std::string::npos);
+  ASSERT_EQ(s.objects.size(), 6u);
+  ASSERT_EQ(s.decals.size(), 1u);
+  for (const SceneObject& o : s.objects) EXPECT_GT(o.T_world_object.translation().z(), 0.74) << o.name;
+}
+
 TEST(SceneDescription, UnknownKeyIsNamed) {
   json doc = default_json();
   doc["objects"][3]["colour"] = "#ffffff";
