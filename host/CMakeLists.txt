@@ -16,6 +16,7 @@ add_library(slamm_host STATIC
   io/trajectory_io.cpp
   io/tum_dataset.cpp
   mesh/marching_cubes.cpp
+  mesh/mesh_components.cpp
   mesh/marching_cubes_tables.cpp
   objects/colour_histograms.cpp
   objects/level_set.cpp

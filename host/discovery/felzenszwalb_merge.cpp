@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "host/discovery/union_find.h"
+#include "host/core/union_find.h"
 
 namespace slamm::discovery {
 

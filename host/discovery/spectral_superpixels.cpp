@@ -9,7 +9,7 @@
 #include "host/discovery/kmeans.h"
 #include "host/discovery/label_upsampling.h"
 #include "host/discovery/nystrom.h"
-#include "host/discovery/union_find.h"
+#include "host/core/union_find.h"
 #include "host/discovery/video_graph.h"
 #include "host/discovery/working_video.h"
 

@@ -12,7 +12,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "host/discovery/union_find.h"
+#include "host/core/union_find.h"
 
 namespace slamm::discovery {
 namespace {

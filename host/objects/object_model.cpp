@@ -9,6 +9,7 @@
 #include "host/core/back_projection.h"
 #include "host/core/gpu_image.h"
 #include "host/mesh/marching_cubes.h"
+#include "host/mesh/mesh_components.h"
 #include "host/objects/object_pixels.h"
 
 #include <opencv2/imgproc.hpp>
@@ -136,7 +137,10 @@ ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
   return p;
 }
 
-Mesh ObjectModel::mesh() const { return marching_cubes(download(), 0.0f, config_.mesh_min_weight); }
+Mesh ObjectModel::mesh() const {
+  return keep_large_components(marching_cubes(download(), 0.0f, config_.mesh_min_weight),
+                               config_.mesh_min_component_share);
+}
 
 Image<float> ObjectModel::predicted_gray() const {
   Image<float> full(intrinsics_.width, intrinsics_.height, 0.0f);

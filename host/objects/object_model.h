@@ -60,6 +60,10 @@ struct ObjectModelConfig {
   // height threshold, fused once or twice, is speckle around the object, not its surface
   // (faces seen only in discovery's ten frames are kept).
   float mesh_min_weight = 2.0f;
+  // ... and only its components of at least this share of the largest one's triangles: what
+  // is left of the speckle is crumbs apart from the object; parts like a figure's arms are
+  // a tenth of its body or more.
+  double mesh_min_component_share = 0.05;
 
   static IcpParams object_icp_params();
 };
@@ -111,7 +115,8 @@ class ObjectModel {
   Image<float> predicted_gray() const;
   int frames_fused() const noexcept { return frames_fused_; }
   TsdfGrid download() const { return volume_.download(context_); }
-  // The model's surface in its own frame (marching cubes, config.mesh_min_weight).
+  // The model's surface in its own frame (marching cubes, config.mesh_min_weight and
+  // mesh_min_component_share).
   Mesh mesh() const;
 
  private:

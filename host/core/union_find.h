@@ -1,12 +1,13 @@
 // Disjoint sets with union by size and path halving: the merge structure of the graph
-// segmentations (Felzenszwalb-Huttenlocher levels of GBH) and of the superpixel clean-up.
+// segmentations (Felzenszwalb-Huttenlocher levels of GBH), of the superpixel clean-up and of
+// mesh components.
 #pragma once
 
 #include <numeric>
 #include <utility>
 #include <vector>
 
-namespace slamm::discovery {
+namespace slamm {
 
 class UnionFind {
  public:
@@ -55,4 +56,4 @@ class UnionFind {
   std::vector<int> size_;
 };
 
-}  // namespace slamm::discovery
+}  // namespace slamm
