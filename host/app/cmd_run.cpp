@@ -17,6 +17,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--discovery-frames", o->discovery_frames, "K: exploration frames that discovery uses")
       ->capture_default_str();
   cmd->add_option("--resolution", o->resolution, "Voxels per side of the scene's TSDF")->capture_default_str();
+  cmd->add_flag("--grasp", o->grasp,
+                "After the pokes, grasp the narrowest verified object and turn it in front of the camera (experimental)");
   cmd->callback([o] {
     catch_interrupts();  // the loop stops between frames (run_loop checks), never mid-write
     run_loop(*o);

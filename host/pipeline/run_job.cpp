@@ -4,9 +4,11 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +27,7 @@
 #include "host/io/ply_writer.h"
 #include "host/io/trajectory_io.h"
 #include "host/mesh/marching_cubes.h"
+#include "host/mesh/mesh_components.h"
 #include "host/pipeline/candidate_box.h"
 #include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
@@ -86,8 +89,8 @@ nlohmann::json matrix_json(const Pose& pose) {
 nlohmann::json learn_report(const std::filesystem::path& out, int id, const discovery::Candidate& candidate,
                             const std::string& name_gt, const objects::ObjectLearner* learner,
                             const std::string& failure, const cv::Mat3b& live, const sim::Scene& scene,
-                            const std::vector<sim::Pose>& truth, const Pose& sim_from_slam) {
-  nlohmann::json j{{"id", id}, {"candidate", candidate.id}, {"name_gt", name_gt}, {"verified", true}, {"action", "poke"}};
+                            const std::vector<sim::Pose>& truth, const Pose& sim_from_slam, const char* action) {
+  nlohmann::json j{{"id", id}, {"candidate", candidate.id}, {"name_gt", name_gt}, {"verified", true}, {"action", action}};
   const Mesh mesh = learner ? learner->model().mesh() : Mesh{};
   if (mesh.empty()) {
     j["learned"] = false;
@@ -116,6 +119,11 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
   j["file"] = files.glb;
   j["ply"] = files.ply;
   j["vertices"] = mesh.vertex_count();
+  // Closed when seen from every side (a grasped object turned in front of the camera); a
+  // poked one is never seen from below and is open along its bottom's rim.
+  const EdgeCount edges = count_edges(mesh);
+  j["open_edges"] = edges.open;
+  j["open_edge_share"] = edges.open_share();
   // Two measures against the truth. The shape: the model in its own frame, which is the world
   // when the exploration saw the object at its initial pose. The tracking: the model at its
   // last T_wi against the object where it then truly was (large when the object was lost).
@@ -250,31 +258,20 @@ void run_loop(const RunOptions& o) {
     ++frame;
     idle = session.idle() ? idle + 1 : 0;
   }
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    std::vector<planning::ObjectEstimate> others;
-    for (std::size_t j = 0; j < estimates.size(); ++j) {
-      if (j != i) others.push_back(estimates[j]);
-    }
-    // The candidate's 3D model learns from the poke's frames too: if it moves it is an object,
-    // and what it showed while moving is what is known of it.
-    std::optional<objects::ObjectLearner> learner;
-    std::string learn_failure;
-    try {
-      learner.emplace(context, k, boxes[i], *plane);
-      learner->seed(seeds, labels, candidates[i].label);
-    } catch (const std::invalid_argument& e) {
-      learner.reset();
-      learn_failure = e.what();
-    }
-    session.manipulate(estimates[i], others, /*allow_grasp=*/false);
-    fmt::print("manipulate {}: poke\n", estimates[i].name);
-    std::fflush(stdout);
-    std::vector<sim::Pose> truth_poses;
-    cv::Mat3b last_live;
+  // Watches one manipulation of candidate i until the scene settles: S_0's view, Gamma, the
+  // candidate's motion evidence (when `verify`) and its learner on every frame.
+  struct Watched {
+    std::vector<sim::Pose> truth_poses;  // the objects' true poses at the last frame (evaluation)
+    cv::Mat3b last_live;                 // the live image once the robot was idle
+    int frames = 0;
+  };
+  const auto watch_manipulation = [&](std::size_t i, objects::ObjectLearner* learner, bool verify,
+                                      int max_frames) {
+    Watched w;
     cv::Mat1b baseline;
-    int idle_frames = 0, frames_in_window = 0;
+    int idle_frames = 0;
     double best_share = -1;
-    while (idle_frames < o.settle_frames && frames_in_window < o.max_manipulation_frames) {
+    while (idle_frames < o.settle_frames && w.frames < max_frames) {
       stop_if_interrupted(fmt::format("while watching {} (frame {})", estimates[i].name, frame));
       session.step([&](const SimRecord& r) {
         const auto t0 = Clock::now();
@@ -283,28 +280,28 @@ void run_loop(const RunOptions& o) {
         slam->view_frame(f.depth_mm, f.rgba, pose);
         const MotionSegmentation motion = watch.observe(*slam, *r.joints);
         gamma_ms.push_back(watch.gpu_ms());
-        truth_poses = *r.object_poses;
+        w.truth_poses = *r.object_poses;
         if (baseline.empty()) {
           cv::dilate(motion.mask, baseline, cv::Mat(), {-1, -1}, 3);
         }
         cv::Mat1b fresh, not_baseline;
         cv::bitwise_not(baseline, not_baseline);
         cv::bitwise_and(motion.mask, not_baseline, fresh);
-        verdicts.observe(frame, fresh, pose, i);
+        if (verify) verdicts.observe(frame, fresh, pose, i);
         if (learner) {
           const auto l0 = Clock::now();
           learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh);
           learn_ms.push_back(ms_since(l0));
         }
         const double share = verdicts.evidence()[i].max_share;
-        if (share >= best_share) {  // ties: the later frame (a rejected candidate after its poke)
+        if (verify && share >= best_share) {  // ties: the later frame (a rejected candidate after its poke)
           best_share = share;
           strongest[i] = RunFigure{io::bgr_from_rgba(f.rgba), fresh.clone(), motion, box_footprint(boxes[i], pose, k), frame};
         }
-        if (session.idle()) last_live = io::bgr_from_rgba(f.rgba);
+        if (session.idle()) w.last_live = io::bgr_from_rgba(f.rgba);
         ex.trajectory.push_back({r.time, pose});
         watch_ms.push_back(ms_since(t0));
-        if (frames_in_window % 20 == 0) {
+        if (w.frames % 20 == 0) {
           fmt::print("  frame {}: watch {:.0f} ms (Gamma {:.1f} ms on the GPU), render {:.0f} ms, motion regions {}\n",
                      frame, watch_ms.back(), gamma_ms.back(), session.render_ms() / (frame + 1),
                      motion.regions.size());
@@ -312,12 +309,45 @@ void run_loop(const RunOptions& o) {
         }
       });
       ++frame;
-      ++frames_in_window;
+      ++w.frames;
       idle_frames = session.idle() ? idle_frames + 1 : 0;
     }
+    return w;
+  };
+  const auto others_than = [&](std::size_t i) {
+    std::vector<planning::ObjectEstimate> others;
+    for (std::size_t j = 0; j < estimates.size(); ++j) {
+      if (j != i) others.push_back(estimates[j]);
+    }
+    return others;
+  };
+
+  // The verified objects' learners stay: the grasp at the end goes on learning one of them.
+  struct LearnedObject {
+    std::size_t candidate;
+    std::unique_ptr<objects::ObjectLearner> learner;
+    std::size_t report;  // its entry in `learned`
+  };
+  std::vector<LearnedObject> kept;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    // The candidate's 3D model learns from the poke's frames too: if it moves it is an object,
+    // and what it showed while moving is what is known of it.
+    std::unique_ptr<objects::ObjectLearner> learner;
+    std::string learn_failure;
+    try {
+      learner = std::make_unique<objects::ObjectLearner>(context, k, boxes[i], *plane);
+      learner->seed(seeds, labels, candidates[i].label);
+    } catch (const std::invalid_argument& e) {
+      learner.reset();
+      learn_failure = e.what();
+    }
+    session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::poke);
+    fmt::print("manipulate {}: poke\n", estimates[i].name);
+    std::fflush(stdout);
+    const Watched w = watch_manipulation(i, learner.get(), true, o.max_manipulation_frames);
     if (session.last_plan_failure()) {
       outcome[i] = "unreachable: " + *session.last_plan_failure();
-    } else if (frames_in_window >= o.max_manipulation_frames) {
+    } else if (w.frames >= o.max_manipulation_frames) {
       outcome[i] = "poke did not end";
     } else {
       outcome[i] = "poked";
@@ -328,9 +358,32 @@ void run_loop(const RunOptions& o) {
     std::fflush(stdout);
     if (outcome[i] == "poked" && e.verified(verdicts.params())) {
       learned.push_back(learn_report(o.out, static_cast<int>(learned.size()), candidates[i],
-                                     truth_of(candidates[i], labels, ex.masks, scene), learner ? &*learner : nullptr,
-                                     learn_failure, last_live, scene, truth_poses, ex.slam_from_head.inverse()));
+                                     truth_of(candidates[i], labels, ex.masks, scene), learner.get(), learn_failure,
+                                     w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "poke"));
+      if (learner) kept.push_back({i, std::move(learner), learned.size() - 1});
     }
+  }
+
+  // Grasp (paper section III-B): the first verified object, narrowest first, that the gripper
+  // can take is lifted and turned in front of the head camera, and its model goes on learning
+  // from every side. Last, because the arm then holds it up in front of the camera.
+  std::sort(kept.begin(), kept.end(), [&](const LearnedObject& a, const LearnedObject& b) {
+    return boxes[a.candidate].extents.head<2>().minCoeff() < boxes[b.candidate].extents.head<2>().minCoeff();
+  });
+  for (LearnedObject& l : kept) {
+    if (!o.grasp) break;
+    const std::size_t i = l.candidate;
+    session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::grasp);
+    const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
+    if (session.last_plan_failure()) {
+      fmt::print("grasp {}: {}\n", estimates[i].name, *session.last_plan_failure());
+      continue;
+    }
+    fmt::print("grasp {}: turned in front of the camera for {} frames\n", estimates[i].name, w.frames);
+    const nlohmann::json& before = learned[l.report];
+    learned[l.report] = learn_report(o.out, before["id"].get<int>(), candidates[i], before["name_gt"], l.learner.get(),
+                                     "", w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "grasp");
+    break;
   }
 
   // Verify and export.

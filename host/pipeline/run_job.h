@@ -39,7 +39,12 @@ struct RunOptions {
   int discovery_frames = 10;   // K, spread evenly over the exploration
   int resolution = 256;        // S_0's voxels per side
   int settle_frames = 20;      // frames watched after a manipulation ends (the object comes to rest)
-  int max_manipulation_frames = 600;  // a manipulation still running after this is stopped
+  int max_manipulation_frames = 600;  // a poke still running after this is stopped
+  int max_grasp_frames = 1200;        // a grasp: the view trajectory alone is 500 frames
+  // After the pokes, grasp the narrowest verified object the gripper takes and turn it in front
+  // of the camera. Off by default: the learner loses the object when it is lifted and the hand
+  // hides it through the view (see the closing note of session 7).
+  bool grasp = false;
 };
 
 // Throws InputError / SceneError on bad input, std::runtime_error when a stage cannot go on.

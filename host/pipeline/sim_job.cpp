@@ -92,7 +92,8 @@ struct Action {
   std::string object;  // plan: a scene object by name (the world's truth is its estimate) ...
   std::optional<planning::ObjectEstimate> estimate;  // ... or a perceived one
   std::vector<planning::ObjectEstimate> obstacles;    // with a perceived target: the other objects
-  bool grasp = false;  // plan
+  bool grasp = false;       // plan: a grasp when one fits, else a poke ...
+  bool grasp_only = false;  // ... or a failure
   int group = -1;      // the plan this step came from (a failure drops the rest of it)
   std::string label;
 };
@@ -211,6 +212,12 @@ struct SimSession::Impl {
       return;
     }
     const planning::ManipulationPlan& plan = outcome.plan();
+    if (a.grasp_only && plan.kind != planning::PlanKind::grasp) {
+      const std::string why = "no grasp fits: " + plan.timings.search;
+      log_command(a.label, "planning failed: " + why);
+      last_plan_failure = why;
+      return;
+    }
     if (a.grasp && plan.kind != planning::PlanKind::grasp) {
       std::fprintf(stdout, "%s: no grasp fits, the planner chose a poke (%s)\n", a.label.c_str(),
                    plan.timings.search.c_str());
@@ -371,12 +378,14 @@ const Intrinsics& SimSession::intrinsics() const { return impl_->renderer.intrin
 const robot::RobotModel& SimSession::robot_model() const { return impl_->robot.model(); }
 
 void SimSession::manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                            bool allow_grasp) {
+                            Manipulation kind) {
+  const bool grasp = kind == Manipulation::grasp;
   impl_->queue.push_back({.kind = Action::Kind::plan,
                           .estimate = target,
                           .obstacles = std::move(obstacles),
-                          .grasp = allow_grasp,
-                          .label = (allow_grasp ? "grasp " : "poke ") + target.name});
+                          .grasp = grasp,
+                          .grasp_only = grasp,
+                          .label = (grasp ? "grasp " : "poke ") + target.name});
   impl_->settle = 0;
 }
 

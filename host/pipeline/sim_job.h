@@ -87,10 +87,13 @@ class SimSession {
 
   // Queues a manipulation of a perceived object (`slamm run`): planned when it starts, from the
   // robot's state then, among the table and `obstacles` (the other perceived objects), not the
-  // world's truth. A grasp when one fits and allow_grasp, else a poke. If planning fails the
-  // session goes on idle and last_plan_failure() says why.
+  // world's truth. If planning fails the session goes on idle and last_plan_failure() says why.
+  enum class Manipulation {
+    poke,
+    grasp,  // grasp, lift and turn the object in front of the head camera; no grasp fits: a failure
+  };
   void manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                  bool allow_grasp);
+                  Manipulation kind);
   // Queues turning the head to a pan angle (radians).
   void look(double head_pan);
   // Nothing queued, running or exploring.
