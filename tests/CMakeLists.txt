@@ -63,6 +63,7 @@ slamm_test(test_levelset_gpu "gpu" host/test_levelset_gpu.cpp)
 slamm_test(test_object_model_2d "unit" host/test_object_model_2d.cpp)
 slamm_test(test_motion_gpu "gpu" host/test_motion_gpu.cpp)
 slamm_test(test_object_model_gpu "gpu" host/test_object_model_gpu.cpp)
+slamm_test(test_object_appearance_gpu "gpu" host/test_object_appearance_gpu.cpp)
 slamm_test(test_candidate_verdicts "unit" host/test_candidate_verdicts.cpp)
 slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,

@@ -21,7 +21,23 @@ cv::Mat1b dilated(const cv::Mat1b& m, int px) {
 
 ObjectLearner::ObjectLearner(engine::Context& context, const Intrinsics& intrinsics, const OrientedBox& box,
                              const discovery::SupportPlane& plane, const ObjectLearnerConfig& config)
-    : intrinsics_(intrinsics), plane_(plane), config_(config), model_(context, intrinsics, box, config.model) {}
+    : intrinsics_(intrinsics),
+      plane_(plane),
+      config_(config),
+      model_(context, intrinsics, box, config.model) {
+  if (config.use_appearance) appearance_.emplace(context, intrinsics.width, intrinsics.height, config.appearance);
+}
+
+cv::Mat1b ObjectLearner::mask_from(const LearnerFrame& frame, const cv::Mat1b& silhouette,
+                                   const Image<std::uint32_t>& exclude) {
+  last_domain_ = dilated(silhouette, config_.inflate_px);
+  cv::Mat1b mask =
+      object_pixels(*frame.depth, intrinsics_, frame.world_from_camera, plane_, last_domain_, exclude, config_.pixels);
+  if (!appearance_ || !appearance_->ready()) return mask;
+  cv::Mat1b both;
+  cv::bitwise_and(mask, appearance_->segment(*frame.rgba, silhouette, last_domain_), both);
+  return cv::countNonZero(both) >= config_.min_appearance_share * cv::countNonZero(mask) ? both : mask;
+}
 
 int ObjectLearner::seed(const std::vector<LearnerFrame>& frames, const std::vector<cv::Mat1i>& labels, int label) {
   if (frames.size() != labels.size()) throw std::invalid_argument("ObjectLearner::seed: one label map per frame");
@@ -31,7 +47,9 @@ int ObjectLearner::seed(const std::vector<LearnerFrame>& frames, const std::vect
     cv::compare(labels[t], label, region, cv::CMP_EQ);
     const cv::Mat1b mask = object_pixels(*frames[t].depth, intrinsics_, frames[t].world_from_camera, plane_, region,
                                          {}, config_.pixels);
-    fused += model_.fuse(*frames[t].depth, *frames[t].rgba, mask, frames[t].world_from_camera).fused;
+    const bool ok = model_.fuse(*frames[t].depth, *frames[t].rgba, mask, frames[t].world_from_camera).fused;
+    if (ok && appearance_) appearance_->learn(*frames[t].rgba, mask, dilated(region, config_.inflate_px));
+    fused += ok;
   }
   return fused;
 }
@@ -85,17 +103,13 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
   }
   Image<std::uint32_t> exclude;
   if (!robot.pixels.empty()) exclude = from_mat(dilated(to_mat(robot), config_.robot_margin_px));
-  const auto pixels_in = [&](const cv::Mat1b& silhouette) {
-    return object_pixels(*frame.depth, intrinsics_, frame.world_from_camera, plane_,
-                         dilated(silhouette, config_.inflate_px), exclude, config_.pixels);
-  };
-  last_mask_ = pixels_in(prediction.silhouette);
+  last_mask_ = mask_from(frame, prediction.silhouette, exclude);
   bool found = false;
   if (lost_streak_ > 0) {
     // Predicted again either way: the search casts from where the object was last tracked.
     found = reacquire(frame, exclude, moved);
     prediction = model_.predict(frame.world_from_camera);
-    if (found) last_mask_ = pixels_in(prediction.silhouette);
+    if (found) last_mask_ = mask_from(frame, prediction.silhouette, exclude);
   }
   const int predicted_pixels = cv::countNonZero(prediction.silhouette);
   const bool visible = cv::countNonZero(last_mask_) >= config_.min_visible_share * predicted_pixels;
@@ -106,6 +120,7 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
   (report.tracked ? frames_tracked_ : frames_lost_) += 1;
   lost_streak_ = report.tracked ? 0 : lost_streak_ + 1;
   if (report.tracked) last_tracked_ = model_.world_from_object();
+  if (report.fused && appearance_) appearance_->learn(*frame.rgba, last_mask_, last_domain_);
   if (!report.tracked) {
     // Numbers differ from frame to frame; the kind of failure does not.
     std::string kind = report.failure;

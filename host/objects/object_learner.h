@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <opencv2/core/mat.hpp>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "host/core/intrinsics.h"
 #include "host/core/pose.h"
 #include "host/discovery/support_plane.h"
+#include "host/objects/object_appearance.h"
 #include "host/objects/object_model.h"
 #include "host/objects/object_pixels.h"
 #include "host/verify/candidate_footprint.h"
@@ -31,6 +33,14 @@ struct LearnerFrame {
 
 struct ObjectLearnerConfig {
   ObjectModelConfig model;
+  ObjectAppearanceConfig appearance;
+  // The 2D model cuts the geometric mask to H(Phi), unless that would take more than this
+  // share of it away: histograms that no longer match the object (its other side coming into
+  // view, shadows) must not starve E of its pixels. Off by default: on the default scene it
+  // made the gray box's model 0.3 -> 3.2 mm and on the second scene the book's 4.1 -> 12.5 mm
+  // (the geometric mask alone is right for objects that stand apart; see session 7's note).
+  bool use_appearance = false;
+  double min_appearance_share = 0.5;
   ObjectPixelParams pixels;
   int inflate_px = 12;      // the silhouette's margin: ~2 cm at 1 m, what an object slides in a frame
   int robot_margin_px = 6;  // beyond the self-mask's own dilation: a finger touching the object
@@ -72,7 +82,11 @@ class ObjectLearner {
   discovery::SupportPlane plane_;
   ObjectLearnerConfig config_;
   ObjectModel model_;
-  cv::Mat1b last_mask_;
+  std::optional<ObjectAppearance> appearance_;  // with config.use_appearance
+  cv::Mat1b last_mask_, last_domain_;
+  // The object's pixels in the domain around `silhouette`: above the plane, not the robot, and
+  // (once the histograms know the object) inside H(Phi).
+  cv::Mat1b mask_from(const LearnerFrame& frame, const cv::Mat1b& silhouette, const Image<std::uint32_t>& exclude);
   // Re-acquires a lost object: the largest blob of object pixels that moved within the search
   // margin of where the object was last tracked, and the model moved from there so that its
   // predicted surface's centroid meets the blob's. False (T_wi as it was) when none is there.
