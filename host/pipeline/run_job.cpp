@@ -322,7 +322,8 @@ void run_loop(const RunOptions& o) {
     return others;
   };
 
-  // The verified objects' learners stay: the grasp at the end goes on learning one of them.
+  // With --grasp the verified objects' learners stay: the grasp at the end goes on learning one
+  // of them. (Without, each learner goes once its object is exported: ~50 MB of buffers each.)
   struct LearnedObject {
     std::size_t candidate;
     std::unique_ptr<objects::ObjectLearner> learner;
@@ -360,7 +361,7 @@ void run_loop(const RunOptions& o) {
       learned.push_back(learn_report(o.out, static_cast<int>(learned.size()), candidates[i],
                                      truth_of(candidates[i], labels, ex.masks, scene), learner.get(), learn_failure,
                                      w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "poke"));
-      if (learner) kept.push_back({i, std::move(learner), learned.size() - 1});
+      if (learner && o.grasp) kept.push_back({i, std::move(learner), learned.size() - 1});
     }
   }
 
@@ -371,7 +372,6 @@ void run_loop(const RunOptions& o) {
     return boxes[a.candidate].extents.head<2>().minCoeff() < boxes[b.candidate].extents.head<2>().minCoeff();
   });
   for (LearnedObject& l : kept) {
-    if (!o.grasp) break;
     const std::size_t i = l.candidate;
     session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::grasp);
     const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
