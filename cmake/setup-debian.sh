@@ -26,6 +26,10 @@ libs+=(libmujoco-dev libqhull-dev libgl-dev)
 libs+=(libompl-dev)
 # Spectra (header-only sparse eigen-solvers) for D's Nystrom eigenvectors (host/discovery).
 libs+=(libspectra-dev)
+# ROS1 (issue 7; -DSLAMM_WITH_ROS=OFF builds without): gencpp generates Baxter's wire messages
+# (ros/msg) against the standard messages' definitions and headers.
+libs+=(python3-genmsg python3-gencpp libroscpp-core-dev ros-std-msgs ros-geometry-msgs
+       libstd-msgs-dev libgeometry-msgs-dev)
 # Node.js for the Khronos glTF validator (npm package gltf-validator).
 node=()
 command -v node >/dev/null 2>&1 || node+=(nodejs)

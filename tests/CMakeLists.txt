@@ -153,3 +153,15 @@ add_test(NAME test_manipulation_planning COMMAND test_manipulation_planning)
 set_tests_properties(test_manipulation_planning PROPERTIES LABELS "unit" ENVIRONMENT "${SLAMM_TEST_ENV}")
 # Appearance discovery (host/discovery -> slamm_discovery).
 add_subdirectory(discovery)
+
+# ROS1 (issue 7): the declared baxter_core_msgs against the real robot's sums, as C++17 (ROS's
+# headers do not compile as C++20).
+if(SLAMM_WITH_ROS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ROSCPP_SERIALIZATION REQUIRED IMPORTED_TARGET roscpp_serialization)
+  add_executable(test_baxter_msgs ros/test_baxter_msgs.cpp)
+  set_target_properties(test_baxter_msgs PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(test_baxter_msgs PRIVATE slamm_ros_msgs PkgConfig::ROSCPP_SERIALIZATION GTest::gtest_main)
+  gtest_discover_tests(test_baxter_msgs DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
+endif()
+
