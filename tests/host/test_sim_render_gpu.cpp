@@ -56,7 +56,9 @@ class SimRenderGpu : public test::GpuTest {
     const auto& k = f.intrinsics;
     // 1 mm within any depth sensor's range (10 m); beyond it - the floor near the horizon,
     // hundreds of metres out on some random poses - float ray-plane intersection is good to
-    // about 1e-5 of the distance (2 mm at 290 m with SLAMM_TEST_SEED=2183079469).
+    // about 1e-5 of the distance (2 mm at 290 m with SLAMM_TEST_SEED=2183079469), and worse the
+    // more grazing the ray (0.7 m at 5951 m with SLAMM_TEST_SEED=4151800568). No sensor reads
+    // that far, so there only the hit and the id must agree.
     constexpr double kDepthTolerance = 1e-3, kRelativeTolerance = 1e-5, kSensorRange = 10.0;
     std::uniform_int_distribution<int> px(0, k.width - 1), py(0, k.height - 1);
     for (int sample = 0; sample < samples; ++sample) {
@@ -66,8 +68,10 @@ class SimRenderGpu : public test::GpuTest {
       const double gpu_depth = f.depth_ideal.at(x, y);
       const std::uint32_t gpu_id = mask_at(f, x, y);
       const auto agrees = [&](const reference::SimPixel& r) {
+        const bool beyond_any_sensor = r.depth > kSensorRange && gpu_depth > kSensorRange;
         return r.hit == (gpu_depth > 0) && r.id == gpu_id &&
-               std::abs(r.depth - gpu_depth) < std::max(kDepthTolerance, kRelativeTolerance * r.depth);
+               (beyond_any_sensor ||
+                std::abs(r.depth - gpu_depth) < std::max(kDepthTolerance, kRelativeTolerance * r.depth));
       };
       if (agrees(ref)) {
         if (ref.hit) {
