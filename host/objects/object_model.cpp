@@ -17,6 +17,10 @@
 namespace slamm::objects {
 namespace {
 
+// Window corners and sizes are multiples of 8: the three pyramid levels halve exactly, and the
+// packed depth has whole words.
+constexpr int kWindowAlign = 8;
+
 double device_ms(const engine::Stream& s) {
   double ms = 0;
   for (const auto& t : s.timings()) ms += t.ms;
@@ -92,8 +96,7 @@ PixelWindow ObjectModel::volume_window(const Pose& object_from_camera) const {
     const double v = double{intrinsics_.fy} * p.y() / p.z() + double{intrinsics_.cy};
     x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, v), y1 = std::max(y1, v);
   }
-  // Multiples of 8: the three pyramid levels halve exactly, and the packed depth has whole words.
-  return aligned_window(x0, y0, x1, y1, config_.window_margin_px, 8, intrinsics_);
+  return aligned_window(x0, y0, x1, y1, config_.window_margin_px, kWindowAlign, intrinsics_);
 }
 
 void ObjectModel::use_window(const PixelWindow& window) {
@@ -165,7 +168,7 @@ ObjectFrameReport ObjectModel::upload(const Image<std::uint16_t>& depth, const I
     report.failure = fmt::format("{} object pixels (fewer than {})", report.pixels, config_.min_pixels);
     return report;
   }
-  preprocessor_.upload(crop(masked_depth(depth, mask), window_), crop(rgba, window_));
+  preprocessor_.upload(masked_depth(crop(depth, window_), mask(box)), crop(rgba, window_));
   stream_.begin();
   preprocessor_.record(stream_);
   stream_.submit_and_wait();
@@ -186,7 +189,8 @@ ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Ima
                                     const cv::Mat1b& mask, const Pose& world_from_camera) {
   // The object stands still in these frames: the window is around its pixels.
   const cv::Rect r = cv::boundingRect(mask);
-  use_window(aligned_window(r.x, r.y, r.x + r.width - 1, r.y + r.height - 1, config_.window_margin_px, 8, intrinsics_));
+  use_window(aligned_window(r.x, r.y, r.x + r.width - 1, r.y + r.height - 1, config_.window_margin_px, kWindowAlign,
+                            intrinsics_));
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
   record_fusion(world_from_object_.inverse() * world_from_camera);

@@ -119,8 +119,8 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
   j["file"] = files.glb;
   j["ply"] = files.ply;
   j["vertices"] = mesh.vertex_count();
-  // Closed when seen from every side (a grasped object turned in front of the camera); a
-  // poked one is never seen from below and is open along its bottom's rim.
+  // How open the mesh is. Not yet a test of closedness: every model has 2-5 % open edges
+  // from the mesh's weight threshold, seen from every side or not (session 7's note).
   const EdgeCount edges = count_edges(mesh);
   j["open_edges"] = edges.open;
   j["open_edge_share"] = edges.open_share();
