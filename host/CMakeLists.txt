@@ -87,6 +87,13 @@ target_link_libraries(slamm_host PUBLIC slamm_sim slamm_robot)
 target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
 # `slamm discover` (pipeline/discover_job) runs appearance discovery, which needs no engine.
 target_link_libraries(slamm_host PUBLIC slamm_discovery)
+# ROS1 (issue 7): `slamm sim --ros` (pipeline/sim_ros_job) puts the simulated Baxter and its camera
+# on the wire through robot/ros.
+if(SLAMM_WITH_ROS)
+  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp)
+  target_link_libraries(slamm_host PUBLIC slamm_ros_sim)
+  target_compile_definitions(slamm_host PUBLIC SLAMM_WITH_ROS=1)
+endif()
 
 add_subdirectory(discovery)
 add_subdirectory(app)

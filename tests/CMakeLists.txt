@@ -154,14 +154,22 @@ set_tests_properties(test_manipulation_planning PROPERTIES LABELS "unit" ENVIRON
 # Appearance discovery (host/discovery -> slamm_discovery).
 add_subdirectory(discovery)
 
-# ROS1 (issue 7): the declared baxter_core_msgs against the real robot's sums, as C++17 (ROS's
-# headers do not compile as C++20).
+# ROS1 (issue 7), as C++17 (ROS's headers do not compile as C++20): the declared messages
+# against the real robot's sums, and the real-robot backend against `slamm sim --ros` over a
+# master the test starts (label ros: they need rosmaster, and spawn slamm).
 if(SLAMM_WITH_ROS)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(ROSCPP_SERIALIZATION REQUIRED IMPORTED_TARGET roscpp_serialization)
   add_executable(test_baxter_msgs ros/test_baxter_msgs.cpp)
   set_target_properties(test_baxter_msgs PROPERTIES CXX_STANDARD 17)
-  target_link_libraries(test_baxter_msgs PRIVATE slamm_ros_msgs PkgConfig::ROSCPP_SERIALIZATION GTest::gtest_main)
+  target_link_libraries(test_baxter_msgs PRIVATE slamm_ros_msgs PkgConfig::ROSCPP GTest::gtest_main)
   gtest_discover_tests(test_baxter_msgs DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
+
+  add_executable(test_ros_robot ros/test_ros_robot.cpp ros/ros_test_graph.cpp)
+  set_target_properties(test_ros_robot PROPERTIES CXX_STANDARD 17)
+  target_include_directories(test_ros_robot PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_ros_robot PRIVATE SLAMM_BINARY="$<TARGET_FILE:slamm>")
+  target_link_libraries(test_ros_robot PRIVATE slamm_ros_robot slamm_ros_node slamm_sim_robot slamm_ros_msgs
+                                               PkgConfig::ROSCPP PkgConfig::ACTIONLIB GTest::gtest_main slamm_warnings)
+  add_dependencies(test_ros_robot slamm)
+  gtest_discover_tests(test_ros_robot DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros" TIMEOUT 300)
 endif()
 

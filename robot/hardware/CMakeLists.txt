@@ -2,7 +2,7 @@
 # shared safety layer, and its backends.
 #   slamm_hardware   the contract, trajectories, typed results, safety: no physics, no ROS
 #   slamm_sim_robot  SimRobot, the MuJoCo backend
-# The real robot's backend (ROS1) gets its own target beside these, linking slamm_hardware.
+# The real robot's backend (ROS1) is robot/ros's slamm_ros_robot, linking slamm_hardware only.
 add_library(slamm_hardware STATIC
   command_result.cpp
   joint_trajectory.cpp

@@ -6,6 +6,8 @@
 #include <baxter_core_msgs/EndpointState.h>
 #include <baxter_core_msgs/HeadPanCommand.h>
 #include <baxter_core_msgs/JointCommand.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#include <control_msgs/JointTolerance.h>
 #include <gtest/gtest.h>
 #include <ros/serialization.h>
 
@@ -29,6 +31,21 @@ TEST(BaxterMessages, Md5SumsAreTheRealRobots) {
   EXPECT_EQ(baxter_core_msgs::JointCommand::POSITION_MODE, 1);
   EXPECT_EQ(baxter_core_msgs::JointCommand::RAW_POSITION_MODE, 4);
   EXPECT_EQ(baxter_core_msgs::EndEffectorCommand::CMD_GRIP, "grip");
+}
+
+// control_msgs/FollowJointTrajectory as Debian-era ROS (control_msgs 1.5, Noetic) declares it:
+// the action, its goal (trajectory, path and goal tolerances, goal time tolerance), result
+// (error_code, error_string) and feedback. actionlib compares the sums of each topic's type.
+TEST(BaxterMessages, TheTrajectoryActionHasControlMsgsSums) {
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryAction>(), "bc4f9b743838566551c0390c65f1a248");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryActionGoal>(), "cff5c1d533bf2f82dd0138d57f4304bb");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryGoal>(), "69636787b6ecbde4d61d711979bc7ecb");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryResult>(), "493383b18409bfb604b4e26c676401d2");
+  EXPECT_EQ(md5<control_msgs::FollowJointTrajectoryFeedback>(), "10817c60c2486ef6b33e97dcd87f4474");
+  EXPECT_EQ(md5<control_msgs::JointTolerance>(), "f544fe9c16cf04547e135dd6063ff5be");
+  EXPECT_STREQ(ros::message_traits::DataType<control_msgs::FollowJointTrajectoryActionGoal>::value(),
+               "control_msgs/FollowJointTrajectoryActionGoal");
+  EXPECT_EQ(control_msgs::FollowJointTrajectoryResult::PATH_TOLERANCE_VIOLATED, -4);
 }
 
 TEST(BaxterMessages, AJointCommandHasTheWireLayout) {

@@ -1,0 +1,16 @@
+// The topics an RGB-D camera speaks on ROS: colour, depth registered to it, and the colour
+// camera's CameraInfo. The defaults are the openni/freenect drivers' names (what a Kinect on a
+// Baxter's head publishes); every name can be changed on both ends.
+#pragma once
+
+#include <string>
+
+namespace slamm::ros1 {
+
+struct RgbdTopics {
+  std::string rgb = "/camera/rgb/image_color";
+  std::string depth = "/camera/depth_registered/image_raw";
+  std::string info = "/camera/rgb/camera_info";
+};
+
+}  // namespace slamm::ros1
