@@ -171,5 +171,16 @@ if(SLAMM_WITH_ROS)
                                                PkgConfig::ROSCPP PkgConfig::ACTIONLIB GTest::gtest_main slamm_warnings)
   add_dependencies(test_ros_robot slamm)
   gtest_discover_tests(test_ros_robot DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros" TIMEOUT 300)
+
+  add_executable(test_ros_camera ros/test_ros_camera.cpp ros/ros_test_graph.cpp)
+  set_target_properties(test_ros_camera PROPERTIES CXX_STANDARD 17)
+  target_include_directories(test_ros_camera PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_ros_camera PRIVATE SLAMM_BINARY="$<TARGET_FILE:slamm>")
+  target_link_libraries(test_ros_camera PRIVATE slamm_ros_camera slamm_ros_node slamm_sim slamm_ros_msgs
+                                                PkgConfig::ROSCPP GTest::gtest_main slamm_warnings)
+  add_dependencies(test_ros_camera slamm)
+  # The simulated camera renders through the engine: the validation layer's rule holds for it too.
+  gtest_discover_tests(test_ros_camera DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "ros" TIMEOUT 300 ENVIRONMENT "${SLAMM_TEST_ENV}")
 endif()
 

@@ -94,9 +94,11 @@ endfunction()
 #   slamm_ros_robot  RosRobot: the RobotInterface backend for a real Baxter (links slamm_hardware only)
 #   slamm_ros_sim    SimBaxterNode: the simulated robot behind Baxter's wire contract, and the
 #                    RGB-D publisher its camera speaks through
+#   slamm_ros_camera RgbdSubscriber: the camera backend's ROS side (colour + depth + CameraInfo)
 slamm_ros_library(slamm_ros_node ros_node.cpp baxter_wire.cpp joint_messages.cpp)
 target_link_libraries(slamm_ros_node PUBLIC slamm_hardware)
 slamm_ros_library(slamm_ros_robot ros_robot.cpp)
 target_link_libraries(slamm_ros_robot PUBLIC slamm_hardware PRIVATE slamm_ros_node)
 slamm_ros_library(slamm_ros_sim sim_baxter_node.cpp rgbd_publisher.cpp)
+slamm_ros_library(slamm_ros_camera rgbd_subscriber.cpp rgbd_decoding.cpp)
 target_link_libraries(slamm_ros_sim PUBLIC slamm_sim_robot PRIVATE slamm_ros_node)

@@ -92,11 +92,12 @@ RosMaster::RosMaster() {
 
 RosMaster::~RosMaster() { stop(pid_, SIGTERM); }
 
-SimRobotProcess::SimRobotProcess(const std::vector<std::string>& extra_args) {
+SimRobotProcess::SimRobotProcess(const std::vector<std::string>& extra_args, bool camera) {
   static int count = 0;
   log_ = "/tmp/slamm_test_sim_" + std::to_string(getpid()) + "_" + std::to_string(++count) + ".log";
   std::ofstream(log_, std::ios::trunc).flush();
-  std::vector<std::string> args = {SLAMM_BINARY, "sim", "--ros", "--no-camera"};
+  std::vector<std::string> args = {SLAMM_BINARY, "sim", "--ros"};
+  if (!camera) args.push_back("--no-camera");
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   pid_ = spawn(args, log_);
 }

@@ -28,10 +28,10 @@ class RosMaster {
   std::string uri_, log_;
 };
 
-// `slamm sim --ros --no-camera ARGS...`, killed (SIGKILL) when it goes.
+// `slamm sim --ros [--no-camera] ARGS...`, killed (SIGKILL) when it goes.
 class SimRobotProcess {
  public:
-  explicit SimRobotProcess(const std::vector<std::string>& extra_args = {});
+  explicit SimRobotProcess(const std::vector<std::string>& extra_args = {}, bool camera = false);
   ~SimRobotProcess();
   SimRobotProcess(const SimRobotProcess&) = delete;
   SimRobotProcess& operator=(const SimRobotProcess&) = delete;
