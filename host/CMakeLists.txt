@@ -88,10 +88,11 @@ target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
 # `slamm discover` (pipeline/discover_job) runs appearance discovery, which needs no engine.
 target_link_libraries(slamm_host PUBLIC slamm_discovery)
 # ROS1 (issue 7): `slamm sim --ros` (pipeline/sim_ros_job) puts the simulated Baxter and its camera
-# on the wire through robot/ros.
+# on the wire through robot/ros; rosbags are data sets (io/bag_dataset) and `slamm sim --out-bag`
+# records one.
 if(SLAMM_WITH_ROS)
-  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp)
-  target_link_libraries(slamm_host PUBLIC slamm_ros_sim)
+  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp io/bag_dataset.cpp)
+  target_link_libraries(slamm_host PUBLIC slamm_ros_sim slamm_ros_bag)
   target_compile_definitions(slamm_host PUBLIC SLAMM_WITH_ROS=1)
 endif()
 

@@ -182,5 +182,12 @@ if(SLAMM_WITH_ROS)
   # The simulated camera renders through the engine: the validation layer's rule holds for it too.
   gtest_discover_tests(test_ros_camera DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "ros" TIMEOUT 300 ENVIRONMENT "${SLAMM_TEST_ENV}")
+
+  # Bags need no master: slamm sim --out-bag, slamm fuse on bags, and bags written here.
+  add_executable(test_ros_bag ros/test_ros_bag.cpp)
+  set_target_properties(test_ros_bag PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(test_ros_bag PRIVATE slamm_test_support slamm_ros_bag slamm_rosbag slamm_warnings)
+  gtest_discover_tests(test_ros_bag DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "ros" TIMEOUT 600 ENVIRONMENT "${SLAMM_TEST_ENV}")
 endif()
 

@@ -26,10 +26,8 @@ void add_discover_command(CLI::App& app) {
                   "Frames with a segments PNG (OUT/segments/<method>_<frame>.png) per method, spread evenly; "
                   "-1: every frame")
       ->capture_default_str();
-  std::map<std::string, io::DatasetFormat> formats{
-      {"auto", io::DatasetFormat::Auto}, {"frames", io::DatasetFormat::Frames}, {"tum", io::DatasetFormat::Tum}};
-  cmd->add_option("--format", o->format, "auto, frames or tum")
-      ->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+  cmd->add_option("--format", o->format, "auto, frames, tum or bag")
+      ->transform(CLI::CheckedTransformer(io::dataset_format_names(), CLI::ignore_case));
   cmd->add_option("--depth-scale", o->depth_scale, "Metres per raw depth unit (default: 0.001 frames, 1/5000 TUM)")
       ->check(CLI::PositiveNumber);
   cmd->callback([o] { run_discover(*o); });

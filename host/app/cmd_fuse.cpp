@@ -17,9 +17,7 @@ void add_fuse_command(CLI::App& app) {
   cmd->add_option("--volume-size", o->volume_size, "Volume side in metres (default: fit the first frame)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-frames", o->max_frames, "Process at most this many frames")->check(CLI::PositiveNumber);
-  std::map<std::string, io::DatasetFormat> formats{
-      {"auto", io::DatasetFormat::Auto}, {"frames", io::DatasetFormat::Frames}, {"tum", io::DatasetFormat::Tum}};
-  cmd->add_option("--format", o->format, "auto, frames or tum")->transform(CLI::CheckedTransformer(formats, CLI::ignore_case));
+  cmd->add_option("--format", o->format, "auto, frames, tum or bag")->transform(CLI::CheckedTransformer(io::dataset_format_names(), CLI::ignore_case));
   cmd->add_option("--depth-scale", o->depth_scale, "Metres per raw depth unit (default: 0.001 frames, 1/5000 TUM)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--photometric-weight", o->photometric_weight,

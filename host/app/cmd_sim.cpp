@@ -1,6 +1,6 @@
-// `slamm sim --out DIR [--scene FILE] [--frames N] [--script explore|poke:NAME|grasp:NAME|demo]`:
+// `slamm sim --out DIR [--out-bag FILE] [--scene FILE] [--frames N] [--script explore|poke:NAME|grasp:NAME|demo]`:
 // runs the simulated world and records a frame-folder data set with masks, object poses and
-// joint states (host/pipeline/sim_job.h).
+// joint states, and/or a rosbag (host/pipeline/sim_job.h).
 // `slamm sim --ros [--scene FILE] [--duration S] [--no-camera]`: the simulated world as a ROS node
 // that behaves like a Baxter on the wire, with its head camera (host/pipeline/sim_ros_job.h).
 #include <memory>
@@ -26,7 +26,6 @@ struct SimCommandOptions {
 
 void run_sim_command(const SimCommandOptions& o) {
   if (!o.ros) {
-    if (o.record.out.empty()) throw InputError("--out", "is required (or --ros to run as a ROS node)");
     run_sim(o.record);
     return;
   }
@@ -51,6 +50,7 @@ void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run the simulated robot and scene; record RGB-D frames, masks, poses, joints");
   cmd->add_option("--scene", o->record.scene, "Scene file (default: the embedded table-top scene)");
   cmd->add_option("--out", o->record.out, "Output folder (frame-folder data set)");
+  cmd->add_option("--out-bag", o->record.out_bag, "Also (or only) write the frames and joint states as a rosbag");
   // Checked by run_sim, so that a bad value is one line like every other input error.
   cmd->add_option("--frames", o->record.frames, "Frames to record at 20 FPS (default: explore 240; plans until done)");
   cmd->add_option("--script", o->record.script, "explore, poke:NAME, grasp:NAME or demo")->capture_default_str();

@@ -9,6 +9,9 @@
 #include "host/core/input_error.h"
 #include "host/io/frame_folder.h"
 #include "host/io/tum_dataset.h"
+#if SLAMM_WITH_ROS
+#include "host/io/bag_dataset.h"
+#endif
 
 namespace slamm::io {
 namespace {
@@ -27,13 +30,33 @@ bool is_tum_folder(const std::filesystem::path& folder) {
   return std::filesystem::exists(folder / kTumRgbList, ec) && std::filesystem::exists(folder / kTumDepthList, ec);
 }
 
+bool is_bag_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && path.extension() == ".bag";
+}
+
 }  // namespace
+
+const std::map<std::string, DatasetFormat>& dataset_format_names() {
+  static const std::map<std::string, DatasetFormat> names{
+      {"auto", DatasetFormat::Auto}, {"frames", DatasetFormat::Frames}, {"tum", DatasetFormat::Tum}, {"bag", DatasetFormat::Bag}};
+  return names;
+}
 
 std::unique_ptr<RgbdDataset> open_dataset(const std::filesystem::path& folder, DatasetFormat format,
                                           std::optional<double> depth_scale) {
+  if (format == DatasetFormat::Auto && is_bag_file(folder)) format = DatasetFormat::Bag;
+  if (format == DatasetFormat::Bag) {
+#if SLAMM_WITH_ROS
+    if (depth_scale) throw InputError(folder, "a bag's depth is in millimetres (16UC1) or metres (32FC1): no --depth-scale");
+    return std::make_unique<BagDataset>(folder);
+#else
+    throw InputError(folder, "a rosbag, and this slamm was built without ROS (-DSLAMM_WITH_ROS=OFF)");
+#endif
+  }
   if (format == DatasetFormat::Auto) {
     std::error_code ec;
-    if (!std::filesystem::is_directory(folder, ec)) throw InputError(folder, "not a folder");
+    if (!std::filesystem::is_directory(folder, ec)) throw InputError(folder, "not a folder (nor a .bag file)");
     if (is_tum_folder(folder)) {
       format = DatasetFormat::Tum;
     } else if (is_frame_folder(folder)) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,11 +43,15 @@ class RgbdDataset {
   virtual const std::filesystem::path& path() const noexcept = 0;
 };
 
-enum class DatasetFormat { Auto, Frames, Tum };
+enum class DatasetFormat { Auto, Frames, Tum, Bag };
 
-// Opens the data set in `folder`. Auto picks TUM when rgb.txt and depth.txt exist, else a frame
-// folder when frame-*.depth.png files exist, else throws. `depth_scale` overrides the layout's
-// default (frame folder: 0.001, millimetres; TUM: 1/5000).
+// The --format names: auto, frames, tum, bag.
+const std::map<std::string, DatasetFormat>& dataset_format_names();
+
+// Opens the data set in `folder`. Auto picks a rosbag when `folder` is a file ending in .bag
+// (host/io/bag_dataset.h; builds with ROS only), TUM when rgb.txt and depth.txt exist, else a
+// frame folder when frame-*.depth.png files exist, else throws. `depth_scale` overrides the
+// layout's default (frame folder: 0.001, millimetres; TUM: 1/5000; a bag's is always mm).
 std::unique_ptr<RgbdDataset> open_dataset(const std::filesystem::path& folder,
                                           DatasetFormat format = DatasetFormat::Auto,
                                           std::optional<double> depth_scale = std::nullopt);

@@ -25,6 +25,9 @@
 #include "robot/planning/planning_scene.h"
 #include "robot/sim/scene_parser.h"
 #include "robot/sim/shape_geometry.h"
+#if SLAMM_WITH_ROS
+#include "robot/ros/rgbd_bag.h"
+#endif
 
 namespace slamm {
 namespace {
@@ -495,30 +498,75 @@ void write_frame(const std::filesystem::path& out, const SimRecord& r) {
   io::write_text_atomic(out / (stem + ".pose.txt"), matrix_text(f.T_world_camera.matrix()));
 }
 
+#if SLAMM_WITH_ROS
+// ROS time starts at 0 but a bag takes no message stamped 0: the bag's clock is simulated time
+// from 1 s.
+constexpr double kBagEpoch = 1.0;
+
+void write_bag_frame(ros1::RgbdBagWriter& bag, const robot::RobotModel& model, const SimRecord& r) {
+  const SimFrame& f = *r.frame;
+  ros1::RgbdFrameView view;
+  view.width = f.rgba.width;
+  view.height = f.rgba.height;
+  view.rgba = f.rgba.pixels.data();
+  view.depth_mm = f.depth_mm.pixels.data();
+  view.fx = f.intrinsics.fx;
+  view.fy = f.intrinsics.fy;
+  view.cx = f.intrinsics.cx;
+  view.cy = f.intrinsics.cy;
+  view.stamp = kBagEpoch + r.time;
+  bag.write_frame(view);
+  bag.write_joint_state(model, hardware::JointState{*r.joints, {}, r.time}, view.stamp);
+}
+#endif
+
 }  // namespace
 
 void run_sim(const SimOptions& o) {
   const SimScript script = parse_sim_script(o.script);
   if (o.frames && *o.frames < 1) throw InputError("--frames", "must be at least 1");
+  if (o.out.empty() && !o.out_bag) throw InputError("--out", "is required (or --out-bag FILE, or --ros)");
   const sim::Scene scene = o.scene ? sim::load_scene(*o.scene) : sim::default_scene();
   check_script_object(scene, script);
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec || !std::filesystem::is_directory(o.out)) throw InputError(o.out, "cannot create the output folder");
+  const bool folder = !o.out.empty();
+  if (folder) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec || !std::filesystem::is_directory(o.out)) throw InputError(o.out, "cannot create the output folder");
+  }
+#if SLAMM_WITH_ROS
+  std::unique_ptr<ros1::RgbdBagWriter> bag;
+  if (o.out_bag) {
+    try {
+      bag = std::make_unique<ros1::RgbdBagWriter>(*o.out_bag);
+    } catch (const ros1::RgbdBagError& e) {
+      throw InputError(*o.out_bag, e.problem());
+    }
+  }
+#else
+  if (o.out_bag) throw InputError("--out-bag", "this slamm was built without ROS (-DSLAMM_WITH_ROS=OFF)");
+#endif
 
   engine::Context context;
   SimSession session(context, scene, script, o.frames);
   const Intrinsics& k = session.intrinsics();
-  io::write_text_atomic(o.out / "camera-intrinsics.txt",
-                        fmt::format("{:.9g} 0 {:.9g}\n0 {:.9g} {:.9g}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy));
-  // Frame folders without it are read at 7-Scenes' 30 Hz (host/io/frame_folder.h).
-  io::write_text_atomic(o.out / io::kFrameRateFile, fmt::format("{:.9g}\n", scene.camera.fps));
+  if (folder) {
+    io::write_text_atomic(o.out / "camera-intrinsics.txt",
+                          fmt::format("{:.9g} 0 {:.9g}\n0 {:.9g} {:.9g}\n0 0 1\n", k.fx, k.cx, k.fy, k.cy));
+    // Frame folders without it are read at 7-Scenes' 30 Hz (host/io/frame_folder.h).
+    io::write_text_atomic(o.out / io::kFrameRateFile, fmt::format("{:.9g}\n", scene.camera.fps));
+  }
   const bool tty = isatty(fileno(stdout)) != 0;
   const auto start = std::chrono::steady_clock::now();
   int frames = 0;
   bool more = true;
   while (more) {
-    more = session.step([&](const SimRecord& r) { write_frame(o.out, r); });
+    more = session.step([&](const SimRecord& r) {
+      if (folder) write_frame(o.out, r);
+#if SLAMM_WITH_ROS
+      if (bag) write_bag_frame(*bag, session.robot_model(), r);
+#endif
+    });
     ++frames;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (tty || frames % 20 == 0 || !more) {
@@ -527,9 +575,16 @@ void run_sim(const SimOptions& o) {
     }
   }
   if (tty) std::fprintf(stdout, "\n");
-  io::write_text_atomic(o.out / "objects.json", session.objects_json());
-  io::write_text_atomic(o.out / "robot.json", session.robot_json());
-  fmt::print("{} frames ({:.1f} s simulated); wrote {}\n", frames, frames * sim_frame_seconds(scene), o.out.string());
+  if (folder) {
+    io::write_text_atomic(o.out / "objects.json", session.objects_json());
+    io::write_text_atomic(o.out / "robot.json", session.robot_json());
+  }
+#if SLAMM_WITH_ROS
+  if (bag) bag->close();
+#endif
+  std::string wrote = folder ? o.out.string() : "";
+  if (o.out_bag) wrote += (wrote.empty() ? "" : " and ") + o.out_bag->string();
+  fmt::print("{} frames ({:.1f} s simulated); wrote {}\n", frames, frames * sim_frame_seconds(scene), wrote);
 }
 
 }  // namespace slamm

@@ -8,6 +8,7 @@
 //   objects.json            per object: name, mask id, shape, size, colour, world pose per frame;
 //                           per decal (`decals`): name, mask id, size, colour, world pose
 //   robot.json              joint names; positions (and velocities) per frame; commands run
+// and/or, with --out-bag, the frames and joint states as a rosbag.
 // The camera runs at the scene camera's fps (20 in the default scene): each frame the physics
 // advances 1/fps (50 ms) while the robot executes its current command.
 //
@@ -45,7 +46,10 @@ SimScript parse_sim_script(const std::string& text);
 
 struct SimOptions {
   std::optional<std::filesystem::path> scene;  // default: the embedded default scene
-  std::filesystem::path out;
+  std::filesystem::path out;                   // the frame folder (may be empty with out_bag)
+  // A rosbag of the same frames (robot/ros/rgbd_bag.h: rgb8, 16UC1 mm, CameraInfo on the openni
+  // topics, /robot/joint_states), stamped 1 s + simulated time. Builds with ROS only.
+  std::optional<std::filesystem::path> out_bag;
   std::optional<int> frames;  // default: explore 240, a plan until it ends and settles
   std::string script = "explore";
 };

@@ -92,13 +92,36 @@ endfunction()
 
 #   slamm_ros_node   joining the ROS graph once per process; the conversions to and from the wire
 #   slamm_ros_robot  RosRobot: the RobotInterface backend for a real Baxter (links slamm_hardware only)
-#   slamm_ros_sim    SimBaxterNode: the simulated robot behind Baxter's wire contract, and the
-#                    RGB-D publisher its camera speaks through
-#   slamm_ros_camera RgbdSubscriber: the camera backend's ROS side (colour + depth + CameraInfo)
+#   slamm_ros_camera the camera on the wire: RgbdSubscriber (colour + depth + CameraInfo, paired
+#                    and decoded) and RgbdPublisher (what the simulated camera speaks through)
+#   slamm_ros_sim    SimBaxterNode: the simulated robot behind Baxter's wire contract
 slamm_ros_library(slamm_ros_node ros_node.cpp baxter_wire.cpp joint_messages.cpp)
 target_link_libraries(slamm_ros_node PUBLIC slamm_hardware)
 slamm_ros_library(slamm_ros_robot ros_robot.cpp)
 target_link_libraries(slamm_ros_robot PUBLIC slamm_hardware PRIVATE slamm_ros_node)
-slamm_ros_library(slamm_ros_sim sim_baxter_node.cpp rgbd_publisher.cpp)
-slamm_ros_library(slamm_ros_camera rgbd_subscriber.cpp rgbd_decoding.cpp)
+slamm_ros_library(slamm_ros_camera rgbd_subscriber.cpp rgbd_publisher.cpp rgbd_pairing.cpp rgbd_messages.cpp)
+slamm_ros_library(slamm_ros_sim sim_baxter_node.cpp)
+
+# librosbag_storage: its pkg-config file requires a pluginlib.pc Debian does not ship, and its
+# headers include pluginlib's, class_loader's and their ROS 2 helpers' (debian-stack.md). So the
+# include folders and libraries by hand, each checked.
+set(rosbag_includes)
+foreach(dir pluginlib class_loader rcutils rcpputils ament_index_cpp)
+  if(NOT EXISTS /usr/include/${dir})
+    message(FATAL_ERROR "SLAMM_WITH_ROS: /usr/include/${dir} is missing (bash cmake/setup-debian.sh installs librosbag-dev)")
+  endif()
+  list(APPEND rosbag_includes /usr/include/${dir})
+endforeach()
+set(rosbag_libs)
+foreach(lib rosbag_storage roslz4 console_bridge class_loader)
+  find_library(SLAMM_LIB_${lib} ${lib} REQUIRED)
+  list(APPEND rosbag_libs ${SLAMM_LIB_${lib}})
+endforeach()
+add_library(slamm_rosbag INTERFACE)
+target_include_directories(slamm_rosbag INTERFACE ${rosbag_includes})
+target_link_libraries(slamm_rosbag INTERFACE ${rosbag_libs} PkgConfig::ROSCPP)
+#   slamm_ros_bag    RGB-D runs as rosbags: RgbdBagWriter, RgbdBagReader
+slamm_ros_library(slamm_ros_bag rgbd_bag.cpp)
+target_link_libraries(slamm_ros_bag PUBLIC slamm_hardware PRIVATE slamm_ros_camera slamm_ros_node slamm_rosbag)
+target_link_libraries(slamm_ros_sim PUBLIC slamm_ros_camera)
 target_link_libraries(slamm_ros_sim PUBLIC slamm_sim_robot PRIVATE slamm_ros_node)

@@ -1,4 +1,4 @@
-#include "robot/ros/rgbd_decoding.h"
+#include "robot/ros/rgbd_messages.h"
 
 #include <fmt/format.h>
 #include <sensor_msgs/image_encodings.h>
@@ -96,6 +96,51 @@ void decode_camera_info(const sensor_msgs::CameraInfo& m, const std::string& top
   f.fy = K[4];
   f.cx = K[2];
   f.cy = K[5];
+}
+
+sensor_msgs::Image encode_colour(const RgbdFrameView& f, const std_msgs::Header& header) {
+  const auto w = static_cast<std::size_t>(f.width), h = static_cast<std::size_t>(f.height);
+  sensor_msgs::Image rgb;
+  rgb.header = header;
+  rgb.width = static_cast<std::uint32_t>(w);
+  rgb.height = static_cast<std::uint32_t>(h);
+  rgb.encoding = enc::RGB8;
+  rgb.step = static_cast<std::uint32_t>(3 * w);
+  rgb.data.resize(3 * w * h);
+  for (std::size_t i = 0; i < w * h; ++i) {
+    const std::uint32_t p = f.rgba[i];
+    rgb.data[3 * i + 0] = static_cast<std::uint8_t>(p & 0xFFu);
+    rgb.data[3 * i + 1] = static_cast<std::uint8_t>((p >> 8) & 0xFFu);
+    rgb.data[3 * i + 2] = static_cast<std::uint8_t>((p >> 16) & 0xFFu);
+  }
+  return rgb;
+}
+
+sensor_msgs::Image encode_depth(const RgbdFrameView& f, const std_msgs::Header& header) {
+  const auto w = static_cast<std::size_t>(f.width), h = static_cast<std::size_t>(f.height);
+  sensor_msgs::Image depth;
+  depth.header = header;
+  depth.width = static_cast<std::uint32_t>(w);
+  depth.height = static_cast<std::uint32_t>(h);
+  depth.encoding = enc::TYPE_16UC1;
+  depth.is_bigendian = host_is_big_endian() ? 1 : 0;
+  depth.step = static_cast<std::uint32_t>(2 * w);
+  depth.data.resize(2 * w * h);
+  std::memcpy(depth.data.data(), f.depth_mm, depth.data.size());
+  return depth;
+}
+
+sensor_msgs::CameraInfo encode_camera_info(const RgbdFrameView& f, const std_msgs::Header& header) {
+  sensor_msgs::CameraInfo info;
+  info.header = header;
+  info.width = static_cast<std::uint32_t>(f.width);
+  info.height = static_cast<std::uint32_t>(f.height);
+  info.distortion_model = "plumb_bob";
+  info.D = {0, 0, 0, 0, 0};
+  info.K = {f.fx, 0, f.cx, 0, f.fy, f.cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {f.fx, 0, f.cx, 0, 0, f.fy, f.cy, 0, 0, 0, 1, 0};
+  return info;
 }
 
 }  // namespace slamm::ros1
