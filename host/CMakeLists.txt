@@ -39,6 +39,8 @@ add_library(slamm_host STATIC
   pipeline/motion_watch.cpp
   pipeline/object_export.cpp
   pipeline/run_figures.cpp
+  pipeline/recorded_run.cpp
+  pipeline/run_discovery.cpp
   pipeline/run_job.cpp
   pipeline/sim_bench.cpp
   pipeline/sim_job.cpp

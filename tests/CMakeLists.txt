@@ -76,12 +76,14 @@ slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 # The whole loop on the default scene: minutes of simulated exploring and poking.
 slamm_test(test_run_cli "e2e,slow" e2e/test_run_cli.cpp)
 slamm_test(test_run_interrupt "e2e,slow" e2e/test_run_interrupt.cpp)
+# The loop on a recorded sequence (slamm run --dataset / --bag): a 465-frame simulated demo.
+slamm_test(test_run_recorded "e2e,slow" e2e/test_run_recorded.cpp)
 # The whole loop on the second scene (assets/scenes/workbench.json).
 slamm_test(test_run_workbench "e2e,slow" e2e/test_run_workbench.cpp)
 target_compile_definitions(test_run_workbench PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The whole-loop runs take 2-6 minutes alone; two of them beside each other on CI's two cores
 # take twice that, close to the presets' 15-minute default.
-set_tests_properties(test_run_cli test_run_workbench test_run_interrupt PROPERTIES TIMEOUT 1800)
+set_tests_properties(test_run_cli test_run_workbench test_run_interrupt test_run_recorded PROPERTIES TIMEOUT 1800)
 foreach(t test_mesh_export test_fuse_cli test_run_cli test_run_interrupt test_run_workbench)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"

@@ -1,28 +1,74 @@
 // `slamm run --out OUT [--scene FILE] [--explore-frames N] [--discovery-frames K] [--resolution N]`:
 // the whole loop on the simulated robot (host/pipeline/run_job.h).
+// `slamm run --out OUT --dataset DIR|FILE.bag` or `--bag FILE [--rgb-topic T --depth-topic T
+// --info-topic T]`: the loop on a recorded sequence, no robot (host/pipeline/recorded_run.h).
 #include <memory>
 
 #include "host/app/commands.h"
+#include "host/core/input_error.h"
 #include "host/core/interrupt.h"
+#include "host/pipeline/recorded_run.h"
 #include "host/pipeline/run_job.h"
 
 namespace slamm::app {
+namespace {
+
+struct RunCommandOptions {
+  RunOptions sim;
+  std::optional<std::filesystem::path> dataset, bag;
+  io::DatasetFormat format = io::DatasetFormat::Auto;
+  std::optional<double> depth_scale;
+  ros1::RgbdTopics topics;
+  std::optional<int> explore_frames;
+};
+
+void run_command(const RunCommandOptions& o) {
+  catch_interrupts();  // the loop stops between frames (the jobs check), never mid-write
+  if (o.dataset && o.bag) throw InputError("--bag", "give --dataset or --bag, not both");
+  if (!o.dataset && !o.bag) {
+    RunOptions sim = o.sim;
+    if (o.explore_frames) sim.explore_frames = *o.explore_frames;
+    run_loop(sim);
+    return;
+  }
+  if (o.sim.scene) throw InputError("--scene", "a recorded run has no scene: --scene goes with the simulated robot");
+  RecordedRunOptions r;
+  r.dataset = o.bag ? *o.bag : *o.dataset;
+  r.format = o.bag ? io::DatasetFormat::Bag : o.format;
+  r.depth_scale = o.depth_scale;
+  r.topics = o.topics;
+  r.out = o.sim.out;
+  if (o.explore_frames) r.explore_frames = *o.explore_frames;
+  r.discovery_frames = o.sim.discovery_frames;
+  r.resolution = o.sim.resolution;
+  run_recorded(r);
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto o = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand("run", "The whole loop: explore, discover, poke, verify (simulated robot)");
+  auto all = std::make_shared<RunCommandOptions>();
+  RunOptions* o = &all->sim;
+  auto* cmd = app.add_subcommand("run", "The whole loop: explore, discover, poke, verify (simulated robot, or a recorded run)");
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--scene", o->scene, "Scene file (default: the embedded table-top scene)");
-  cmd->add_option("--explore-frames", o->explore_frames, "Frames of head panning over the table")->capture_default_str();
+  cmd->add_option("--explore-frames", all->explore_frames,
+                  "Frames of head panning over the table (default 120); recorded: the first frames, before "
+                  "anything moves (default 60)");
   cmd->add_option("--discovery-frames", o->discovery_frames, "K: exploration frames that discovery uses")
       ->capture_default_str();
   cmd->add_option("--resolution", o->resolution, "Voxels per side of the scene's TSDF")->capture_default_str();
   cmd->add_flag("--grasp", o->grasp,
                 "After the pokes, grasp the narrowest verified object and turn it in front of the camera (experimental)");
-  cmd->callback([o] {
-    catch_interrupts();  // the loop stops between frames (run_loop checks), never mid-write
-    run_loop(*o);
-  });
+  cmd->add_option("--dataset", all->dataset, "A recorded sequence (frame folder, TUM folder or .bag): no robot");
+  cmd->add_option("--bag", all->bag, "A recorded rosbag (colour, registered depth, CameraInfo): no robot");
+  cmd->add_option("--format", all->format, "With --dataset: auto, frames, tum or bag")
+      ->transform(CLI::CheckedTransformer(io::dataset_format_names(), CLI::ignore_case));
+  cmd->add_option("--depth-scale", all->depth_scale, "With --dataset: metres per raw depth unit")->check(CLI::PositiveNumber);
+  cmd->add_option("--rgb-topic", all->topics.rgb, "A bag's colour topic")->capture_default_str();
+  cmd->add_option("--depth-topic", all->topics.depth, "A bag's registered depth topic")->capture_default_str();
+  cmd->add_option("--info-topic", all->topics.info, "A bag's CameraInfo topic")->capture_default_str();
+  cmd->callback([all] { run_command(*all); });
 }
 
 }  // namespace slamm::app

@@ -44,13 +44,14 @@ const std::map<std::string, DatasetFormat>& dataset_format_names() {
 }
 
 std::unique_ptr<RgbdDataset> open_dataset(const std::filesystem::path& folder, DatasetFormat format,
-                                          std::optional<double> depth_scale) {
+                                          std::optional<double> depth_scale, const ros1::RgbdTopics& topics) {
   if (format == DatasetFormat::Auto && is_bag_file(folder)) format = DatasetFormat::Bag;
   if (format == DatasetFormat::Bag) {
 #if SLAMM_WITH_ROS
     if (depth_scale) throw InputError(folder, "a bag's depth is in millimetres (16UC1) or metres (32FC1): no --depth-scale");
-    return std::make_unique<BagDataset>(folder);
+    return std::make_unique<BagDataset>(folder, topics);
 #else
+    (void)topics;
     throw InputError(folder, "a rosbag, and this slamm was built without ROS (-DSLAMM_WITH_ROS=OFF)");
 #endif
   }

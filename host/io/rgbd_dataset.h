@@ -13,6 +13,7 @@
 #include "host/core/image.h"
 #include "host/core/intrinsics.h"
 #include "host/core/pose.h"
+#include "robot/ros/rgbd_topics.h"  // plain names: no ROS needed
 
 namespace slamm::io {
 
@@ -52,9 +53,11 @@ const std::map<std::string, DatasetFormat>& dataset_format_names();
 // (host/io/bag_dataset.h; builds with ROS only), TUM when rgb.txt and depth.txt exist, else a
 // frame folder when frame-*.depth.png files exist, else throws. `depth_scale` overrides the
 // layout's default (frame folder: 0.001, millimetres; TUM: 1/5000; a bag's is always mm).
+// `topics`: a bag's camera topics.
 std::unique_ptr<RgbdDataset> open_dataset(const std::filesystem::path& folder,
                                           DatasetFormat format = DatasetFormat::Auto,
-                                          std::optional<double> depth_scale = std::nullopt);
+                                          std::optional<double> depth_scale = std::nullopt,
+                                          const ros1::RgbdTopics& topics = {});
 
 // For implementations: the checks every loaded frame must pass, with the files to blame.
 void check_frame_images(const RgbdFrame& frame, const Intrinsics& k, const std::filesystem::path& depth_path,

@@ -38,6 +38,12 @@ discovery::DiscoveryFrame to_discovery_frame(const io::RgbdFrame& f, double dept
 
 }  // namespace
 
+discovery::DiscoveryFrame discovery_frame(const io::RgbdFrame& frame, double depth_scale, const Pose& T_wc) {
+  discovery::DiscoveryFrame d = to_discovery_frame(frame, depth_scale);
+  d.T_wc = T_wc;
+  return d;
+}
+
 discovery::DiscoveryFrame discovery_frame(const SimFrame& frame, const Pose& T_wc) {
   const cv::Mat1f depth(frame.depth.height, frame.depth.width, const_cast<float*>(frame.depth.pixels.data()));
   return {io::bgr_from_rgba(frame.rgba), depth.clone(), T_wc};

@@ -40,6 +40,9 @@ DiscoveryInput load_discovery_input(const io::RgbdDataset& dataset, const FrameR
 // the scene SLAM's estimate).
 discovery::DiscoveryFrame discovery_frame(const SimFrame& frame, const Pose& T_wc);
 
+// A data set's frame as discovery's input, at the camera pose T_wc.
+discovery::DiscoveryFrame discovery_frame(const io::RgbdFrame& frame, double depth_scale, const Pose& T_wc);
+
 // Where the simulator puts frame `id`'s mask: DIR/frame-<id>.mask.png.
 std::filesystem::path mask_path(const io::RgbdDataset& dataset, const std::string& frame_id);
 

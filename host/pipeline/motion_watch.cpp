@@ -1,5 +1,7 @@
 #include "host/pipeline/motion_watch.h"
 
+#include <stdexcept>
+
 #include "host/core/gpu_image.h"
 
 namespace slamm {
@@ -8,17 +10,31 @@ MotionWatch::MotionWatch(engine::Context& context, const sim::Scene& scene, cons
                          const Intrinsics& intrinsics, const MotionParams& params)
     : context_(context),
       detector_(context, intrinsics, params),
-      self_mask_(context, scene, robot),
+      self_mask_(std::in_place, context, scene, robot),
       exclude_(context,
                static_cast<std::uint64_t>(intrinsics.width) * static_cast<std::uint64_t>(intrinsics.height) * 4,
                engine::MemoryIntent::DeviceLocal, "robot self-mask"),
       stream_(context) {}
 
+MotionWatch::MotionWatch(engine::Context& context, const Intrinsics& intrinsics, const MotionParams& params)
+    : context_(context),
+      detector_(context, intrinsics, params),
+      exclude_(context, 4, engine::MemoryIntent::DeviceLocal, "no self-mask"),
+      robot_mask_(intrinsics.width, intrinsics.height, 0),
+      stream_(context) {}
+
 MotionSegmentation MotionWatch::observe(const SceneSlam& slam, const robot::RobotState& joints) {
-  robot_mask_ = self_mask_.render(joints, slam.pose());
+  if (!self_mask_) throw std::logic_error("MotionWatch::observe: made without a robot");
+  robot_mask_ = self_mask_->render(joints, slam.pose());
   upload_image(context_, exclude_, robot_mask_);
+  return detect(slam, &exclude_);
+}
+
+MotionSegmentation MotionWatch::observe(const SceneSlam& slam) { return detect(slam, nullptr); }
+
+MotionSegmentation MotionWatch::detect(const SceneSlam& slam, const engine::Buffer* exclude) {
   stream_.begin();
-  detector_.record(stream_, slam.virtual_view(), slam.live().raw_metres(), slam.live().level(0).intensity, &exclude_);
+  detector_.record(stream_, slam.virtual_view(), slam.live().raw_metres(), slam.live().level(0).intensity, exclude);
   stream_.submit_and_wait();
   gpu_ms_ = 0;
   for (const auto& t : stream_.timings()) gpu_ms_ += t.ms;

@@ -3,6 +3,8 @@
 // (SceneSlam's last frame), and the cleaned motion regions with their contours.
 #pragma once
 
+#include <optional>
+
 #include "engine/buffer.h"
 #include "engine/context.h"
 #include "engine/stream.h"
@@ -17,10 +19,14 @@ class MotionWatch {
  public:
   MotionWatch(engine::Context& context, const sim::Scene& scene, const robot::RobotModel& robot,
               const Intrinsics& intrinsics, const MotionParams& params = {});
+  // Without a robot in view (a recorded sequence): nothing is left out.
+  MotionWatch(engine::Context& context, const Intrinsics& intrinsics, const MotionParams& params = {});
 
   // The motion regions of SceneSlam's last frame, with the robot (at `joints`, seen from the
   // frame's pose) left out.
   MotionSegmentation observe(const SceneSlam& slam, const robot::RobotState& joints);
+  // The same without a robot (the constructor without one).
+  MotionSegmentation observe(const SceneSlam& slam);
 
   double gpu_ms() const noexcept { return gpu_ms_; }  // of the last observe
   // The robot's self-mask of the last observe (1 = robot).
@@ -29,11 +35,13 @@ class MotionWatch {
  private:
   engine::Context& context_;
   MotionDetector detector_;
-  RobotSelfMask self_mask_;
+  std::optional<RobotSelfMask> self_mask_;
   engine::Buffer exclude_;
   Image<std::uint32_t> robot_mask_;
   engine::Stream stream_;
   double gpu_ms_ = 0;
+
+  MotionSegmentation detect(const SceneSlam& slam, const engine::Buffer* exclude);
 };
 
 }  // namespace slamm

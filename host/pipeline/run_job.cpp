@@ -35,6 +35,7 @@
 #include "host/pipeline/motion_watch.h"
 #include "host/pipeline/object_export.h"
 #include "host/objects/object_learner.h"
+#include "host/pipeline/run_discovery.h"
 #include "host/pipeline/run_figures.h"
 #include "host/pipeline/sim_job.h"
 #include "host/sim/render_world.h"
@@ -204,26 +205,13 @@ void run_loop(const RunOptions& o) {
   std::fflush(stdout);
 
   // Discover: D on the K frames.
-  const auto discover_start = Clock::now();
-  const auto plane = discovery::fit_support_plane(ex.video);
-  if (!plane) throw std::runtime_error("discover: no support plane in the exploration frames' depth");
-  discovery::SpectralTimings timings;
-  const discovery::LabelVideo labels = discovery::spectral_segments(ex.video, {}, {}, &timings);
-  const std::vector<discovery::Candidate> segments = discovery::extract_candidates(ex.video, labels, *plane);
-  std::vector<OrientedBox> segment_boxes;
-  std::vector<std::size_t> pixel_counts;
-  for (const auto& c : segments) {
-    segment_boxes.push_back(candidate_box(c, *plane));
-    pixel_counts.push_back(c.pixel_count);
-  }
-  std::vector<discovery::Candidate> candidates;
-  std::vector<OrientedBox> boxes;
-  for (const std::size_t i : distinct_candidates(segment_boxes, pixel_counts)) {
-    candidates.push_back(segments[i]);
-    boxes.push_back(segment_boxes[i]);
-  }
-  const double discover_s = ms_since(discover_start) / 1000;
-  fmt::print("discover: {} candidates ({} segments) in {:.1f} s\n", candidates.size(), segments.size(), discover_s);
+  const RunDiscovery found = discover_candidates(ex.video);
+  const std::optional<discovery::SupportPlane> plane = found.plane;
+  const discovery::LabelVideo& labels = found.labels;
+  const std::vector<discovery::Candidate>& candidates = found.candidates;
+  const std::vector<OrientedBox>& boxes = found.boxes;
+  const double discover_s = found.seconds;
+  fmt::print("discover: {} candidates ({} segments) in {:.1f} s\n", candidates.size(), found.segments, discover_s);
   std::vector<std::string> frame_ids;
   for (std::size_t t = 0; t < ex.video.frames.size(); ++t) frame_ids.push_back(fmt::format("{:06d}", t * static_cast<std::size_t>(stride)));
   for (const std::size_t t : {std::size_t{0}, ex.video.frames.size() - 1}) {

@@ -26,6 +26,7 @@
 #include "robot/sim/scene_parser.h"
 #include "robot/sim/shape_geometry.h"
 #if SLAMM_WITH_ROS
+#include "host/pipeline/sim_frame_view.h"
 #include "robot/ros/rgbd_bag.h"
 #endif
 
@@ -118,8 +119,10 @@ SimScript parse_sim_script(const std::string& text) {
     s.kind = SimScript::Kind::explore;
   } else if (text == "demo") {
     s.kind = SimScript::Kind::demo;
-  } else if (!named("poke:", SimScript::Kind::poke) && !named("grasp:", SimScript::Kind::grasp)) {
-    throw InputError("--script", fmt::format("unknown script '{}' (explore, poke:NAME, grasp:NAME or demo)", text));
+  } else if (!named("poke:", SimScript::Kind::poke) && !named("grasp:", SimScript::Kind::grasp) &&
+             !named("demo:", SimScript::Kind::demo)) {
+    throw InputError("--script",
+                     fmt::format("unknown script '{}' (explore, poke:NAME, grasp:NAME, demo or demo:NAME)", text));
   }
   return s;
 }
@@ -141,10 +144,11 @@ void check_script_object(const sim::Scene& scene, const SimScript& script) {
 }  // namespace
 
 struct SimSession::Impl {
-  Impl(engine::Context& context, const sim::Scene& scene_in, const SimScript& script, std::optional<int> forced)
+  Impl(engine::Context& context, const sim::Scene& scene_in, const SimScript& script, std::optional<int> forced,
+       bool hide_robot)
       : scene(scene_in),
         robot(scene),
-        renderer(context, scene, robot.model()),
+        renderer(context, scene, robot.model(), {.draw_robot = !hide_robot}),
         planner(robot.model()),
         forced_frames(forced) {
     planning::quiet_ompl_logging();
@@ -164,9 +168,11 @@ struct SimSession::Impl {
                                   script.object});
         break;
       case SimScript::Kind::demo:
+        check_script_object(scene, script);
         queue.push_back({.kind = Action::Kind::explore, .frames = kSimExploreFrames, .label = "explore"});
         queue.push_back({.kind = Action::Kind::head, .angle = 0, .label = "head to 0"});
         for (const auto& o : scene.objects) {
+          if (!script.object.empty() && o.name != script.object) continue;
           queue.push_back({.kind = Action::Kind::plan, .object = o.name, .label = "poke " + o.name});
         }
         break;
@@ -369,8 +375,8 @@ struct SimSession::Impl {
 };
 
 SimSession::SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
-                       std::optional<int> frames)
-    : impl_(std::make_unique<Impl>(context, scene, script, frames)) {
+                       std::optional<int> frames, bool hide_robot)
+    : impl_(std::make_unique<Impl>(context, scene, script, frames, hide_robot)) {
   impl_->demo_mode = script.kind == SimScript::Kind::demo;
 }
 SimSession::~SimSession() = default;
@@ -504,17 +510,7 @@ void write_frame(const std::filesystem::path& out, const SimRecord& r) {
 constexpr double kBagEpoch = 1.0;
 
 void write_bag_frame(ros1::RgbdBagWriter& bag, const robot::RobotModel& model, const SimRecord& r) {
-  const SimFrame& f = *r.frame;
-  ros1::RgbdFrameView view;
-  view.width = f.rgba.width;
-  view.height = f.rgba.height;
-  view.rgba = f.rgba.pixels.data();
-  view.depth_mm = f.depth_mm.pixels.data();
-  view.fx = f.intrinsics.fx;
-  view.fy = f.intrinsics.fy;
-  view.cx = f.intrinsics.cx;
-  view.cy = f.intrinsics.cy;
-  view.stamp = kBagEpoch + r.time;
+  const ros1::RgbdFrameView view = rgbd_view(*r.frame, kBagEpoch + r.time);
   bag.write_frame(view);
   bag.write_joint_state(model, hardware::JointState{*r.joints, {}, r.time}, view.stamp);
 }
@@ -548,7 +544,7 @@ void run_sim(const SimOptions& o) {
 #endif
 
   engine::Context context;
-  SimSession session(context, scene, script, o.frames);
+  SimSession session(context, scene, script, o.frames, o.hide_robot);
   const Intrinsics& k = session.intrinsics();
   if (folder) {
     io::write_text_atomic(o.out / "camera-intrinsics.txt",

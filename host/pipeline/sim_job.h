@@ -14,7 +14,7 @@
 //
 // Scripts: `explore` pans the head over the table; `poke:NAME` plans a poke of the object
 // (robot/planning) and executes it; `grasp:NAME` a grasp with its view trajectory; `demo`
-// explores, then pokes each object once.
+// explores, then pokes each object once (`demo:NAME`: only that one).
 #pragma once
 
 #include <filesystem>
@@ -38,10 +38,10 @@ inline constexpr int kSimExploreFrames = 240;     // the paper's sequences: 200-
 struct SimScript {
   enum class Kind { explore, poke, grasp, demo };
   Kind kind = Kind::explore;
-  std::string object;  // poke / grasp
+  std::string object;  // poke / grasp; demo: the one object to poke (empty: all)
 };
 
-// "explore", "poke:NAME", "grasp:NAME" or "demo"; throws InputError naming --script.
+// "explore", "poke:NAME", "grasp:NAME", "demo" or "demo:NAME"; throws InputError naming --script.
 SimScript parse_sim_script(const std::string& text);
 
 struct SimOptions {
@@ -52,6 +52,7 @@ struct SimOptions {
   std::optional<std::filesystem::path> out_bag;
   std::optional<int> frames;  // default: explore 240, a plan until it ends and settles
   std::string script = "explore";
+  bool hide_robot = false;  // the camera does not see the robot (SimSession)
 };
 
 // Runs the job; prints a progress line; throws InputError / SceneError / std::runtime_error
@@ -75,8 +76,10 @@ class SimSession {
   // Checks the script against the scene (unknown object names throw InputError). With
   // `frames`, exactly that many frames (explore pans for all of them); without, the script
   // runs to its end (explore: 240 frames; plans: until executed) plus 1 s of settling.
+  // `hide_robot`: the camera does not see the robot (it still acts): a sequence in which things
+  // move with no robot in view, for `slamm run --dataset`'s tests.
   SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
-             std::optional<int> frames = std::nullopt);
+             std::optional<int> frames = std::nullopt, bool hide_robot = false);
   ~SimSession();
   SimSession(const SimSession&) = delete;
   SimSession& operator=(const SimSession&) = delete;

@@ -9,6 +9,7 @@
 #include "engine/context.h"
 #include "host/core/input_error.h"
 #include "host/core/interrupt.h"
+#include "host/pipeline/sim_frame_view.h"
 #include "host/sim/scene_renderer.h"
 #include "robot/hardware/sim_robot.h"
 #include "robot/ros/rgbd_publisher.h"
@@ -35,16 +36,7 @@ class CameraLoop {
     state.robot = robot_.world().robot_positions();
     state.frame_index = frames_;
     const SimFrame f = renderer_.render(state);
-    ros1::RgbdFrameView view;
-    view.width = f.rgba.width;
-    view.height = f.rgba.height;
-    view.rgba = f.rgba.pixels.data();
-    view.depth_mm = f.depth_mm.pixels.data();
-    view.fx = f.intrinsics.fx;
-    view.fy = f.intrinsics.fy;
-    view.cx = f.intrinsics.cx;
-    view.cy = f.intrinsics.cy;
-    publisher_.publish(view);
+    publisher_.publish(rgbd_view(f, 0));
     ++frames_;
   }
   std::uint32_t frames() const { return frames_; }

@@ -144,5 +144,18 @@ TEST(Cli, RunRejectsBadFrameCounts) {
                         "--discovery-frames");
 }
 
+TEST(Cli, ARecordedRunNeedsFramesToWatchAfterItsExploration) {
+  SLAMM_REQUIRE_REDKITCHEN(redkitchen);
+  const TempDir out;
+  const std::string dataset = redkitchen.string();
+  expect_one_line_error(run_slamm("run --out '" + out.path().string() + "' --dataset '" + dataset + "'"),
+                        "has 50 frames: --explore-frames 60 needs at least 62");
+  expect_one_line_error(
+      run_slamm("run --out '" + out.path().string() + "' --dataset '" + dataset + "' --scene assets/scenes/workbench.json"),
+      "--scene");
+  expect_one_line_error(run_slamm("run --out '" + out.path().string() + "' --dataset '" + dataset + "' --bag x.bag"),
+                        "--bag");
+}
+
 }  // namespace
 }  // namespace slamm

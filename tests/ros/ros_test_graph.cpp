@@ -1,5 +1,7 @@
 #include "tests/ros/ros_test_graph.h"
 
+#include <ros/ros.h>
+
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -14,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "robot/ros/ros_node.h"
 
 namespace slamm::test {
 namespace {
@@ -91,6 +95,16 @@ RosMaster::RosMaster() {
 }
 
 RosMaster::~RosMaster() { stop(pid_, SIGTERM); }
+
+void RosGraph::SetUp() {
+  master_ = std::make_unique<RosMaster>();
+  ros1::join_ros_graph(node_);
+}
+
+void RosGraph::TearDown() {
+  ros::shutdown();
+  master_.reset();
+}
 
 SimRobotProcess::SimRobotProcess(const std::vector<std::string>& extra_args, bool camera) {
   static int count = 0;

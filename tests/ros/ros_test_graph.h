@@ -4,7 +4,10 @@
 // real socket as it would to a robot.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/types.h>
+
+#include <memory>
 
 #include <string>
 #include <vector>
@@ -26,6 +29,19 @@ class RosMaster {
  private:
   pid_t pid_ = -1;
   std::string uri_, log_;
+};
+
+// The master for a whole test program, which joins it once as `node` (ROS allows one node per
+// process): ::testing::AddGlobalTestEnvironment(new RosGraph("node")).
+class RosGraph : public ::testing::Environment {
+ public:
+  explicit RosGraph(std::string node) : node_(std::move(node)) {}
+  void SetUp() override;
+  void TearDown() override;
+
+ private:
+  std::string node_;
+  std::unique_ptr<RosMaster> master_;
 };
 
 // `slamm sim --ros [--no-camera] ARGS...`, killed (SIGKILL) when it goes.

@@ -17,6 +17,7 @@
 #include "host/io/rgbd_dataset.h"
 #include "robot/ros/rgbd_bag.h"
 #include "tests/support/cli.h"
+#include "tests/support/pose_file.h"
 #include "tests/support/temp_dir.h"
 
 namespace {
@@ -47,15 +48,6 @@ std::string fmt_frame(std::size_t i) {
   char name[64];
   std::snprintf(name, sizeof name, "frame-%06zu.pose.txt", i);
   return name;
-}
-
-// A 4x4 camera-to-world matrix as the frame folders write it (frame-NNNNNN.pose.txt).
-Eigen::Isometry3d read_matrix(const fs::path& file) {
-  std::ifstream in(file);
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) in >> m(r, c);
-  return Eigen::Isometry3d(m);
 }
 
 TEST(RosBag, ABagFromTheSimulatorHoldsTheFramesOfItsFrameFolderAndFuses) {
@@ -89,9 +81,9 @@ TEST(RosBag, ABagFromTheSimulatorHoldsTheFramesOfItsFrameFolderAndFuses) {
   ASSERT_EQ(fused.status, 0) << fused.err;
   const auto poses = read_poses(out / "trajectory.txt");
   ASSERT_EQ(poses.size(), 12u);
-  const Eigen::Isometry3d first = read_matrix(folder / "frame-000000.pose.txt");
+  const Eigen::Isometry3d first = slamm::test::read_pose_matrix(folder / "frame-000000.pose.txt");
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const Eigen::Isometry3d truth = first.inverse() * read_matrix(folder / fmt_frame(i));
+    const Eigen::Isometry3d truth = first.inverse() * slamm::test::read_pose_matrix(folder / fmt_frame(i));
     EXPECT_LT((truth.translation() - poses[i].translation()).norm(), 0.003) << "frame " << i;
   }
 }

@@ -24,21 +24,7 @@ using slamm::ros1::RgbdSubscriber;
 using slamm::ros1::RgbdTopicError;
 using slamm::ros1::RgbdTopics;
 
-class RosGraph : public ::testing::Environment {
- public:
-  void SetUp() override {
-    master_ = std::make_unique<slamm::test::RosMaster>();
-    slamm::ros1::join_ros_graph("slamm_test_ros_camera");
-  }
-  void TearDown() override {
-    ros::shutdown();
-    master_.reset();
-  }
-
- private:
-  std::unique_ptr<slamm::test::RosMaster> master_;
-};
-const auto* const kGraph = ::testing::AddGlobalTestEnvironment(new RosGraph);
+const auto* const kGraph = ::testing::AddGlobalTestEnvironment(new slamm::test::RosGraph("slamm_test_ros_camera"));
 
 TEST(RosCamera, TheSimulatedHeadCameraArrivesAsFramesWithItsIntrinsics) {
   slamm::test::SimRobotProcess sim({}, /*camera=*/true);

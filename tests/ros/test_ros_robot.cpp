@@ -29,23 +29,7 @@ using slamm::hardware::JointTrajectory;
 using slamm::robot::JointVector;
 using slamm::robot::Side;
 
-// The master lives as long as the test program; the program joins it once (ROS allows one node
-// per process).
-class RosGraph : public ::testing::Environment {
- public:
-  void SetUp() override {
-    master_ = std::make_unique<slamm::test::RosMaster>();
-    slamm::ros1::join_ros_graph("slamm_test_ros_robot");
-  }
-  void TearDown() override {
-    ros::shutdown();
-    master_.reset();
-  }
-
- private:
-  std::unique_ptr<slamm::test::RosMaster> master_;
-};
-const auto* const kGraph = ::testing::AddGlobalTestEnvironment(new RosGraph);
+const auto* const kGraph = ::testing::AddGlobalTestEnvironment(new slamm::test::RosGraph("slamm_test_ros_robot"));
 
 slamm::ros1::RosRobotOptions options() {
   slamm::ros1::RosRobotOptions o;
