@@ -3,6 +3,7 @@ add_library(slamm_host STATIC
   core/interrupt.cpp
   core/worker_pool.cpp
   core/pose.cpp
+  core/progress_line.cpp
   core/stats.cpp
   io/atomic_file.cpp
   io/frame_folder.cpp

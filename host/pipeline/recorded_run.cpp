@@ -11,6 +11,7 @@
 #include "engine/context.h"
 #include "host/core/input_error.h"
 #include "host/core/interrupt.h"
+#include "host/core/progress_line.h"
 #include "host/discovery/overlay.h"
 #include "host/io/atomic_file.h"
 #include "host/io/gltf_writer.h"
@@ -73,8 +74,8 @@ void run_recorded(const RecordedRunOptions& o) {
   SceneSlam slam(context, k, config, initial);
 
   // Explore: E and F on the first frames; K of them for discovery.
-  fmt::print("explore: {} of {} frames of {}\n", o.explore_frames, n, o.dataset.string());
-  std::fflush(stdout);
+  ProgressLine progress;
+  progress.note(fmt::format("explore: {} of {} frames of {}", o.explore_frames, n, o.dataset.string()));
   const int stride = o.explore_frames / o.discovery_frames;
   discovery::DiscoveryVideo video;
   video.K = k;
@@ -89,15 +90,18 @@ void run_recorded(const RecordedRunOptions& o) {
     if (i > 0 && !r.tracked) ++tracking_failures;
     trajectory.push_back({f.timestamp, r.world_from_camera});
     explore_ms.push_back(r.frame_ms);
+    progress.update(fmt::format("[explore] frame {}/{}  {:.0f} ms  {}", i + 1, o.explore_frames, r.frame_ms,
+                                tracking_label(r, i == 0)));
     if (i % stride == 0 && static_cast<int>(video.frames.size()) < o.discovery_frames) {
       video.frames.push_back(discovery_frame(f, dataset->depth_scale(), r.world_from_camera));
       frame_ids.push_back(f.id);
     }
   }
 
+  progress.update("[discover] spectral segments of the exploration frames", true);
   const RunDiscovery found = discover_candidates(video);
-  fmt::print("discover: {} candidates ({} segments) in {:.1f} s\n", found.candidates.size(), found.segments, found.seconds);
-  std::fflush(stdout);
+  progress.note(fmt::format("discover: {} candidates ({} segments) in {:.1f} s", found.candidates.size(), found.segments,
+                            found.seconds));
   for (const std::size_t t : {std::size_t{0}, video.frames.size() - 1}) {
     io::write_image_atomic(o.out / "figures" / fmt::format("discovery_{}.png", frame_ids[t]),
                            discovery::draw_overlay(video.frames[t].bgr, found.labels[t], found.candidates, t));
@@ -132,10 +136,11 @@ void run_recorded(const RecordedRunOptions& o) {
                                box_footprint(found.boxes[c], r.world_from_camera, k), i};
     }
     watch_ms.push_back(ms_since(t0));
-    if ((i - o.explore_frames) % 20 == 0) {
-      fmt::print("watch: frame {}/{}  {:.0f} ms, motion regions {}\n", i + 1, n, watch_ms.back(), motion.regions.size());
-      std::fflush(stdout);
-    }
+    int moving = 0;
+    for (const CandidateEvidence& e : verdicts.evidence()) moving += e.verified(verdicts.params()) ? 1 : 0;
+    progress.update(fmt::format("[watch] frame {}/{}  {:.0f} ms  {}  motion regions {}, candidates moved so far {}/{}",
+                                i + 1, n, watch_ms.back(), tracking_label(r, false),
+                                motion.regions.size(), moving, found.candidates.size()));
   }
 
   // Verify and report.
@@ -192,7 +197,7 @@ void run_recorded(const RecordedRunOptions& o) {
                                        {"verified", objects.size()},
                                        {"seconds", {{"discover", found.seconds}}}}
                                 .dump(2) + "\n");
-  fmt::print("verify: {} of {} candidates moved; wrote {}\n", objects.size(), found.candidates.size(), o.out.string());
+  progress.note(fmt::format("verify: {} of {} candidates moved; wrote {}", objects.size(), found.candidates.size(), o.out.string()));
 }
 
 }  // namespace slamm

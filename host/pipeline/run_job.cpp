@@ -15,6 +15,7 @@
 #include "engine/context.h"
 #include "host/core/input_error.h"
 #include "host/core/interrupt.h"
+#include "host/core/progress_line.h"
 #include "host/core/stats.h"
 #include "host/pipeline/summary_json.h"
 #include "host/discovery/candidates.h"
@@ -173,9 +174,10 @@ void run_loop(const RunOptions& o) {
   ex.video.K = k;
   const int stride = o.explore_frames / o.discovery_frames;
 
+  // The progress display: the state, the current object, the frame.
+  ProgressLine progress;
   // Explore: E and F on every frame.
-  fmt::print("explore: {} frames\n", o.explore_frames);
-  std::fflush(stdout);
+  progress.note(fmt::format("explore: {} frames", o.explore_frames));
   const auto explore_start = Clock::now();
   for (int i = 0; i < o.explore_frames; ++i) {
     stop_if_interrupted(fmt::format("while exploring (frame {})", i));
@@ -192,6 +194,8 @@ void run_loop(const RunOptions& o) {
       ex.trajectory.push_back({r.time, report.world_from_camera});
       ex.frame_ms.push_back(report.frame_ms);
       ex.slam_from_head = report.world_from_camera * f.T_world_camera.inverse();
+      progress.update(fmt::format("[explore] frame {}/{}  {:.0f} ms  {}", i + 1, o.explore_frames, report.frame_ms,
+                                  tracking_label(report, i == 0)));
       if (i % stride == 0 && static_cast<int>(ex.video.frames.size()) < o.discovery_frames) {
         ex.video.frames.push_back(discovery_frame(f, report.world_from_camera));
         ex.masks.push_back(f.mask);
@@ -201,8 +205,8 @@ void run_loop(const RunOptions& o) {
     });
   }
   const double explore_s = ms_since(explore_start) / 1000;
-  fmt::print("explore: done in {:.1f} s, {} tracking failures\n", explore_s, ex.tracking_failures);
-  std::fflush(stdout);
+  progress.note(fmt::format("explore: done in {:.1f} s, {} tracking failures", explore_s, ex.tracking_failures));
+  progress.update("[discover] spectral segments of the exploration frames", true);
 
   // Discover: D on the K frames.
   const RunDiscovery found = discover_candidates(ex.video);
@@ -211,7 +215,7 @@ void run_loop(const RunOptions& o) {
   const std::vector<discovery::Candidate>& candidates = found.candidates;
   const std::vector<OrientedBox>& boxes = found.boxes;
   const double discover_s = found.seconds;
-  fmt::print("discover: {} candidates ({} segments) in {:.1f} s\n", candidates.size(), found.segments, discover_s);
+  progress.note(fmt::format("discover: {} candidates ({} segments) in {:.1f} s", candidates.size(), found.segments, discover_s));
   std::vector<std::string> frame_ids;
   for (std::size_t t = 0; t < ex.video.frames.size(); ++t) frame_ids.push_back(fmt::format("{:06d}", t * static_cast<std::size_t>(stride)));
   for (const std::size_t t : {std::size_t{0}, ex.video.frames.size() - 1}) {
@@ -289,12 +293,11 @@ void run_loop(const RunOptions& o) {
         if (session.idle()) w.last_live = io::bgr_from_rgba(f.rgba);
         ex.trajectory.push_back({r.time, pose});
         watch_ms.push_back(ms_since(t0));
-        if (w.frames % 20 == 0) {
-          fmt::print("  frame {}: watch {:.0f} ms (Gamma {:.1f} ms on the GPU), render {:.0f} ms, motion regions {}\n",
-                     frame, watch_ms.back(), gamma_ms.back(), session.render_ms() / (frame + 1),
-                     motion.regions.size());
-          std::fflush(stdout);
-        }
+        progress.update(fmt::format("[{} {}/{}: {}] frame {}  watch {:.0f} ms (Gamma {:.1f} ms on the GPU), render {:.0f} ms, "
+                                    "motion regions {}{}",
+                                    verify ? "poke" : "grasp", i + 1, candidates.size(), estimates[i].name, frame,
+                                    watch_ms.back(), gamma_ms.back(), session.render_ms() / (frame + 1),
+                                    motion.regions.size(), learner ? fmt::format(", learning {:.0f} ms", learn_ms.back()) : ""));
       });
       ++frame;
       ++w.frames;
@@ -331,8 +334,6 @@ void run_loop(const RunOptions& o) {
       learn_failure = e.what();
     }
     session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::poke);
-    fmt::print("manipulate {}: poke\n", estimates[i].name);
-    std::fflush(stdout);
     const Watched w = watch_manipulation(i, learner.get(), true, o.max_manipulation_frames);
     if (session.last_plan_failure()) {
       outcome[i] = "unreachable: " + *session.last_plan_failure();
@@ -342,9 +343,8 @@ void run_loop(const RunOptions& o) {
       outcome[i] = "poked";
     }
     const CandidateEvidence& e = verdicts.evidence()[i];
-    fmt::print("manipulate {}: {}; motion in {} of {} frames, max share {:.2f}\n", estimates[i].name, outcome[i],
-               e.frames_moving, e.frames_seen, e.max_share);
-    std::fflush(stdout);
+    progress.note(fmt::format("manipulate {}: {}; motion in {} of {} frames, max share {:.2f}", estimates[i].name,
+                              outcome[i], e.frames_moving, e.frames_seen, e.max_share));
     if (outcome[i] == "poked" && e.verified(verdicts.params())) {
       learned.push_back(learn_report(o.out, static_cast<int>(learned.size()), candidates[i],
                                      truth_of(candidates[i], labels, ex.masks, scene), learner.get(), learn_failure,
@@ -364,10 +364,10 @@ void run_loop(const RunOptions& o) {
     session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::grasp);
     const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {
-      fmt::print("grasp {}: {}\n", estimates[i].name, *session.last_plan_failure());
+      progress.note(fmt::format("grasp {}: {}", estimates[i].name, *session.last_plan_failure()));
       continue;
     }
-    fmt::print("grasp {}: turned in front of the camera for {} frames\n", estimates[i].name, w.frames);
+    progress.note(fmt::format("grasp {}: turned in front of the camera for {} frames", estimates[i].name, w.frames));
     const nlohmann::json& before = learned[l.report];
     learned[l.report] = learn_report(o.out, before["id"].get<int>(), candidates[i], before["name_gt"], l.learner.get(),
                                      "", w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "grasp");
@@ -433,7 +433,7 @@ void run_loop(const RunOptions& o) {
                                  {"watch_frame", summary_json(watch_ms)},
                                  {"gamma_gpu", summary_json(gamma_ms)}}}};
   io::write_text_atomic(o.out / "metrics.json", metrics.dump(2) + "\n");
-  fmt::print("verify: {} of {} candidates verified; wrote {}\n", verified, candidates.size(), o.out.string());
+  progress.note(fmt::format("verify: {} of {} candidates verified; wrote {}", verified, candidates.size(), o.out.string()));
 }
 
 }  // namespace slamm

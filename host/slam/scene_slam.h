@@ -41,6 +41,13 @@ struct FrameReport {
   double frame_ms = 0;        // wall-clock of the whole frame on the host
 };
 
+// What a progress line says of a frame's tracking ("tracking ok", "tracking lost: <why>"; the
+// first frame is not tracked, it starts the model).
+inline std::string tracking_label(const FrameReport& r, bool first_frame) {
+  if (first_frame) return "first frame";
+  return r.tracked ? "tracking ok" : "tracking lost: " + r.failure;
+}
+
 // Fusion::off tracks and ray casts but leaves S_0 as it is: while the robot moves things, motion
 // verification compares the live frames against the scene as it was mapped.
 enum class Fusion { on, off };
