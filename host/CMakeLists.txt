@@ -92,10 +92,10 @@ target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
 target_link_libraries(slamm_host PUBLIC slamm_discovery)
 # ROS1 (issue 7): `slamm sim --ros` (pipeline/sim_ros_job) puts the simulated Baxter and its camera
 # on the wire through robot/ros; rosbags are data sets (io/bag_dataset) and `slamm sim --out-bag`
-# records one.
+# records one; io/ros_camera takes a live camera's frames.
 if(SLAMM_WITH_ROS)
-  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp io/bag_dataset.cpp)
-  target_link_libraries(slamm_host PUBLIC slamm_ros_sim slamm_ros_bag)
+  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp io/bag_dataset.cpp io/ros_camera.cpp)
+  target_link_libraries(slamm_host PUBLIC slamm_ros_sim slamm_ros_bag slamm_ros_camera)
   target_compile_definitions(slamm_host PUBLIC SLAMM_WITH_ROS=1)
 endif()
 

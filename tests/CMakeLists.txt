@@ -178,7 +178,7 @@ if(SLAMM_WITH_ROS)
   set_target_properties(test_ros_camera PROPERTIES CXX_STANDARD 17)
   target_include_directories(test_ros_camera PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(test_ros_camera PRIVATE SLAMM_BINARY="$<TARGET_FILE:slamm>")
-  target_link_libraries(test_ros_camera PRIVATE slamm_ros_camera slamm_ros_node slamm_sim slamm_ros_msgs
+  target_link_libraries(test_ros_camera PRIVATE slamm_host slamm_ros_camera slamm_ros_node slamm_sim slamm_ros_msgs
                                                 PkgConfig::ROSCPP GTest::gtest_main slamm_warnings)
   add_dependencies(test_ros_camera slamm)
   # The simulated camera renders through the engine: the validation layer's rule holds for it too.

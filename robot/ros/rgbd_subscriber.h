@@ -28,7 +28,12 @@ struct RgbdFrameData {
 // A topic delivered something slamm cannot read; what() is one line naming the topic.
 struct RgbdTopicError : std::runtime_error {
   RgbdTopicError(const std::string& topic, const std::string& problem)
-      : std::runtime_error(topic + ": " + problem) {}
+      : std::runtime_error(topic + ": " + problem), topic_(topic), problem_(problem) {}
+  const std::string& topic() const { return topic_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string topic_, problem_;
 };
 
 class RgbdSubscriber {

@@ -1,6 +1,6 @@
-// The camera backend's ROS side (robot/ros/rgbd_subscriber.h): frames from `slamm sim --ros`'s
-// head camera over a master this test starts, and the decoding of every encoding it accepts or
-// refuses, from messages this test publishes. C++17, like everything that includes ROS.
+// The camera backend (robot/ros/rgbd_subscriber.h, and its host side host/io/ros_camera.h):
+// frames from `slamm sim --ros`'s head camera over a master this test starts, and the decoding
+// of every encoding it accepts or refuses, from messages this test publishes. C++17, like everything that includes ROS.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -12,6 +12,8 @@
 #include <limits>
 #include <memory>
 
+#include "host/core/input_error.h"
+#include "host/io/ros_camera.h"
 #include "robot/ros/rgbd_subscriber.h"
 #include "robot/ros/ros_node.h"
 #include "robot/sim/scene_parser.h"
@@ -25,6 +27,8 @@ using slamm::ros1::RgbdTopicError;
 using slamm::ros1::RgbdTopics;
 
 const auto* const kGraph = ::testing::AddGlobalTestEnvironment(new slamm::test::RosGraph("slamm_test_ros_camera"));
+
+RgbdTopics test_topics_for_host() { return {"/nohost/rgb", "/nohost/depth", "/nohost/info"}; }
 
 TEST(RosCamera, TheSimulatedHeadCameraArrivesAsFramesWithItsIntrinsics) {
   slamm::test::SimRobotProcess sim({}, /*camera=*/true);
@@ -46,6 +50,33 @@ TEST(RosCamera, TheSimulatedHeadCameraArrivesAsFramesWithItsIntrinsics) {
     EXPECT_GT(colours_differ, f->rgba.size() / 10);
     EXPECT_GT(f->stamp, last_stamp);
     last_stamp = f->stamp;
+  }
+}
+
+// The host side: the same camera as the frames a data set gives (io::RgbdFrame, millimetres).
+TEST(RosCamera, TheHostSideGivesFramesAsADataSetDoes) {
+  slamm::test::SimRobotProcess sim({}, /*camera=*/true);
+  slamm::io::RosCamera camera({}, 120);
+  const slamm::sim::Camera truth = slamm::sim::default_scene().camera;
+  EXPECT_EQ(camera.intrinsics().width, truth.width);
+  EXPECT_FLOAT_EQ(camera.intrinsics().fx, static_cast<float>(truth.fx));
+  EXPECT_EQ(camera.depth_scale(), 0.001);
+  for (const char* id : {"000000", "000001"}) {
+    const auto f = camera.next(60);
+    ASSERT_TRUE(f) << "slamm sim --ros said:\n" << sim.log();
+    EXPECT_EQ(f->id, id);
+    EXPECT_EQ(f->depth.width, truth.width);
+    EXPECT_EQ(f->rgba.pixels.size(), f->depth.pixels.size());
+    EXPECT_FALSE(f->ground_truth);
+  }
+}
+
+TEST(RosCamera, TheHostSideWithoutACameraIsAnErrorNamingTheTopic) {
+  try {
+    slamm::io::RosCamera camera(test_topics_for_host(), 0.3);
+    FAIL() << "a camera that is not there";
+  } catch (const slamm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nohost/rgb: no frame"), std::string::npos) << e.what();
   }
 }
 
