@@ -32,6 +32,7 @@ void run_command(const RunCommandOptions& o) {
     return;
   }
   if (o.sim.scene) throw InputError("--scene", "a recorded run has no scene: --scene goes with the simulated robot");
+  if (o.sim.grasp) throw InputError("--grasp", "a recorded run has no robot to grasp with");
   RecordedRunOptions r;
   r.dataset = o.bag ? *o.bag : *o.dataset;
   r.format = o.bag ? io::DatasetFormat::Bag : o.format;

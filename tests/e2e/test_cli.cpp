@@ -155,6 +155,8 @@ TEST(Cli, ARecordedRunNeedsFramesToWatchAfterItsExploration) {
       "--scene");
   expect_one_line_error(run_slamm("run --out '" + out.path().string() + "' --dataset '" + dataset + "' --bag x.bag"),
                         "--bag");
+  expect_one_line_error(run_slamm("run --out '" + out.path().string() + "' --dataset '" + dataset + "' --grasp"),
+                        "--grasp: a recorded run has no robot");
 }
 
 }  // namespace
