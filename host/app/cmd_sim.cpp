@@ -54,6 +54,7 @@ void add_sim_command(CLI::App& app) {
   // Checked by run_sim, so that a bad value is one line like every other input error.
   cmd->add_option("--frames", o->record.frames, "Frames to record at 20 FPS (default: explore 240; plans until done)");
   cmd->add_option("--script", o->record.script, "explore, poke:NAME, grasp:NAME, demo or demo:NAME")->capture_default_str();
+  cmd->add_option("--explore-frames", o->record.explore_frames, "With --script demo: frames of exploring before the pokes (default 240)");
   cmd->add_flag("--hide-robot", o->record.hide_robot,
                 "The camera does not see the robot (it still acts): things move with no robot in view");
   cmd->add_flag("--ros", o->ros, "Run as a ROS node that behaves like a Baxter on the wire, with its head camera");

@@ -169,7 +169,7 @@ struct SimSession::Impl {
         break;
       case SimScript::Kind::demo:
         check_script_object(scene, script);
-        queue.push_back({.kind = Action::Kind::explore, .frames = kSimExploreFrames, .label = "explore"});
+        queue.push_back({.kind = Action::Kind::explore, .frames = script.explore_frames, .label = "explore"});
         queue.push_back({.kind = Action::Kind::head, .angle = 0, .label = "head to 0"});
         for (const auto& o : scene.objects) {
           if (!script.object.empty() && o.name != script.object) continue;
@@ -519,8 +519,13 @@ void write_bag_frame(ros1::RgbdBagWriter& bag, const robot::RobotModel& model, c
 }  // namespace
 
 void run_sim(const SimOptions& o) {
-  const SimScript script = parse_sim_script(o.script);
+  SimScript script = parse_sim_script(o.script);
   if (o.frames && *o.frames < 1) throw InputError("--frames", "must be at least 1");
+  if (o.explore_frames) {
+    if (script.kind != SimScript::Kind::demo) throw InputError("--explore-frames", "goes with --script demo or demo:NAME");
+    if (*o.explore_frames < 1) throw InputError("--explore-frames", "must be at least 1");
+    script.explore_frames = *o.explore_frames;
+  }
   if (o.out.empty() && !o.out_bag) throw InputError("--out", "is required (or --out-bag FILE, or --ros)");
   const sim::Scene scene = o.scene ? sim::load_scene(*o.scene) : sim::default_scene();
   check_script_object(scene, script);

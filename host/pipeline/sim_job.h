@@ -39,6 +39,7 @@ struct SimScript {
   enum class Kind { explore, poke, grasp, demo };
   Kind kind = Kind::explore;
   std::string object;  // poke / grasp; demo: the one object to poke (empty: all)
+  int explore_frames = kSimExploreFrames;  // demo: frames of exploring before the pokes
 };
 
 // "explore", "poke:NAME", "grasp:NAME", "demo" or "demo:NAME"; throws InputError naming --script.
@@ -52,6 +53,7 @@ struct SimOptions {
   std::optional<std::filesystem::path> out_bag;
   std::optional<int> frames;  // default: explore 240, a plan until it ends and settles
   std::string script = "explore";
+  std::optional<int> explore_frames;  // demo: frames of exploring before the pokes (default 240)
   bool hide_robot = false;  // the camera does not see the robot (SimSession)
 };
 

@@ -146,6 +146,10 @@ TEST(SimCli, RejectsABadScript) {
   const TempDir out;
   expect_one_line_error(run_slamm("sim --out '" + out.path().string() + "' --script dance"), "dance");
   expect_one_line_error(run_slamm("sim --out '" + out.path().string() + "' --script grasp:"), "grasp:");
+  expect_one_line_error(run_slamm("sim --out '" + out.path().string() + "' --explore-frames 50"),
+                        "--explore-frames: goes with --script demo or demo:NAME");
+  expect_one_line_error(run_slamm("sim --out '" + out.path().string() + "' --script demo --explore-frames 0"),
+                        "--explore-frames: must be at least 1");
 }
 
 TEST(SimCli, RejectsAnUnreadableScene) {
