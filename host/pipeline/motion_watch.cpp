@@ -1,5 +1,7 @@
 #include "host/pipeline/motion_watch.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <stdexcept>
 
 #include "host/core/gpu_image.h"
@@ -39,6 +41,17 @@ MotionSegmentation MotionWatch::detect(const SceneSlam& slam, const engine::Buff
   gpu_ms_ = 0;
   for (const auto& t : stream_.timings()) gpu_ms_ += t.ms;
   return motion_regions(detector_.read_back(), detector_.params());
+}
+
+cv::Mat1b FreshMotion::operator()(const cv::Mat1b& motion) {
+  if (outside_baseline_.empty()) {
+    cv::Mat1b baseline;
+    cv::dilate(motion, baseline, cv::Mat(), {-1, -1}, 3);
+    cv::bitwise_not(baseline, outside_baseline_);
+  }
+  cv::Mat1b fresh;
+  cv::bitwise_and(motion, outside_baseline_, fresh);
+  return fresh;
 }
 
 }  // namespace slamm

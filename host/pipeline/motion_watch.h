@@ -44,4 +44,15 @@ class MotionWatch {
   MotionSegmentation detect(const SceneSlam& slam, const engine::Buffer* exclude);
 };
 
+// The motion that is new since a watch began, as evidence: what Gamma already finds in the
+// watch's first frame (noise, what S_0 missed, what an earlier manipulation moved), dilated by
+// 3 px, never counts. One per watch; the first call sets the baseline.
+class FreshMotion {
+ public:
+  cv::Mat1b operator()(const cv::Mat1b& motion);
+
+ private:
+  cv::Mat1b outside_baseline_;  // 255 where the first frame showed no motion
+};
+
 }  // namespace slamm

@@ -107,13 +107,13 @@ void run_recorded(const RecordedRunOptions& o) {
                            discovery::draw_overlay(video.frames[t].bgr, found.labels[t], found.candidates, t));
   }
 
-  // Watch: E without F, Gamma, and evidence for every candidate at once. What already differs
-  // from S_0 at the watch's first frame (noise, what the exploration missed) is not new motion.
+  // Watch: E without F, Gamma, and evidence for every candidate at once (FreshMotion: what
+  // already differs from S_0 at the watch's first frame is not new motion).
   CandidateVerdicts verdicts(found.boxes, k);
   MotionWatch watch(context, k);
   std::vector<std::optional<RunFigure>> strongest(found.candidates.size());
   std::vector<double> best_share(found.candidates.size(), -1.0);
-  cv::Mat1b baseline;
+  FreshMotion fresh_motion;
   for (int i = o.explore_frames; i < n; ++i) {
     stop_if_interrupted(fmt::format("while watching (frame {})", i));
     const auto t0 = Clock::now();
@@ -123,17 +123,15 @@ void run_recorded(const RecordedRunOptions& o) {
     trajectory.push_back({f.timestamp, r.world_from_camera});
     const MotionSegmentation motion = watch.observe(slam);
     gamma_ms.push_back(watch.gpu_ms());
-    if (baseline.empty()) cv::dilate(motion.mask, baseline, cv::Mat(), {-1, -1}, 3);
-    cv::Mat1b fresh, not_baseline;
-    cv::bitwise_not(baseline, not_baseline);
-    cv::bitwise_and(motion.mask, not_baseline, fresh);
+    const cv::Mat1b fresh = fresh_motion(motion.mask);
     verdicts.observe(i, fresh, r.world_from_camera);
+    cv::Mat3b live;  // converted once, for whichever candidates' figures this frame becomes
     for (std::size_t c = 0; c < found.candidates.size(); ++c) {
       const double share = verdicts.evidence()[c].max_share;
       if (share <= best_share[c]) continue;
       best_share[c] = share;
-      strongest[c] = RunFigure{io::bgr_from_rgba(f.rgba), fresh.clone(), motion,
-                               box_footprint(found.boxes[c], r.world_from_camera, k), i};
+      if (live.empty()) live = io::bgr_from_rgba(f.rgba);
+      strongest[c] = RunFigure{live, fresh.clone(), motion, box_footprint(found.boxes[c], r.world_from_camera, k), i};
     }
     watch_ms.push_back(ms_since(t0));
     int moving = 0;

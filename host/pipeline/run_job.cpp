@@ -210,7 +210,7 @@ void run_loop(const RunOptions& o) {
 
   // Discover: D on the K frames.
   const RunDiscovery found = discover_candidates(ex.video);
-  const std::optional<discovery::SupportPlane> plane = found.plane;
+  const discovery::SupportPlane& plane = found.plane;
   const discovery::LabelVideo& labels = found.labels;
   const std::vector<discovery::Candidate>& candidates = found.candidates;
   const std::vector<OrientedBox>& boxes = found.boxes;
@@ -225,7 +225,7 @@ void run_loop(const RunOptions& o) {
 
   std::vector<planning::ObjectEstimate> estimates;
   for (const auto& c : candidates) {
-    estimates.push_back(candidate_estimate(c, *plane, fmt::format("candidate_{:02d}", c.id)));
+    estimates.push_back(candidate_estimate(c, plane, fmt::format("candidate_{:02d}", c.id)));
   }
   std::vector<objects::LearnerFrame> seeds;
   for (std::size_t t = 0; t < ex.video.frames.size(); ++t) {
@@ -260,7 +260,7 @@ void run_loop(const RunOptions& o) {
   const auto watch_manipulation = [&](std::size_t i, objects::ObjectLearner* learner, bool verify,
                                       int max_frames) {
     Watched w;
-    cv::Mat1b baseline;
+    FreshMotion fresh_motion;
     int idle_frames = 0;
     double best_share = -1;
     while (idle_frames < o.settle_frames && w.frames < max_frames) {
@@ -273,12 +273,7 @@ void run_loop(const RunOptions& o) {
         const MotionSegmentation motion = watch.observe(*slam, *r.joints);
         gamma_ms.push_back(watch.gpu_ms());
         w.truth_poses = *r.object_poses;
-        if (baseline.empty()) {
-          cv::dilate(motion.mask, baseline, cv::Mat(), {-1, -1}, 3);
-        }
-        cv::Mat1b fresh, not_baseline;
-        cv::bitwise_not(baseline, not_baseline);
-        cv::bitwise_and(motion.mask, not_baseline, fresh);
+        const cv::Mat1b fresh = fresh_motion(motion.mask);
         if (verify) verdicts.observe(frame, fresh, pose, i);
         if (learner) {
           const auto l0 = Clock::now();
@@ -327,7 +322,7 @@ void run_loop(const RunOptions& o) {
     std::unique_ptr<objects::ObjectLearner> learner;
     std::string learn_failure;
     try {
-      learner = std::make_unique<objects::ObjectLearner>(context, k, boxes[i], *plane);
+      learner = std::make_unique<objects::ObjectLearner>(context, k, boxes[i], plane);
       learner->seed(seeds, labels, candidates[i].label);
     } catch (const std::invalid_argument& e) {
       learner.reset();
@@ -400,7 +395,7 @@ void run_loop(const RunOptions& o) {
                         nlohmann::json{{"candidates", list},
                                        {"truth_note", "simulator ground truth, for evaluation; the run does not read it"}}
                                 .dump(1) + "\n");
-  nlohmann::json cand{{"frames", frame_ids}, {"support_plane", plane_json(*plane)}, {"candidates", nlohmann::json::array()}};
+  nlohmann::json cand{{"frames", frame_ids}, {"support_plane", plane_json(plane)}, {"candidates", nlohmann::json::array()}};
   for (const auto& c : candidates) cand["candidates"].push_back(candidate_json(c, frame_ids));
   io::write_text_atomic(o.out / "candidates.json", cand.dump(1) + "\n");
   nlohmann::json rejected = nlohmann::json::array();

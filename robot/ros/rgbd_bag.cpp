@@ -18,8 +18,6 @@
 namespace slamm::ros1 {
 namespace {
 
-constexpr const char* kFrameId = "head_rgbd_camera";
-
 std::string joined(const std::set<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
@@ -67,7 +65,7 @@ void RgbdBagWriter::write_frame(const RgbdFrameView& f) {
   if (!(f.stamp > 0)) throw RgbdBagError(wire_->path, "a frame without a stamp > 0");
   std_msgs::Header header;
   header.stamp = ros::Time(f.stamp);
-  header.frame_id = kFrameId;
+  header.frame_id = kCameraFrameId;
   Wire& w = *wire_;
   w.bag.write(w.topics.info, header.stamp, encode_camera_info(f, header));
   w.bag.write(w.topics.rgb, header.stamp, encode_colour(f, header));

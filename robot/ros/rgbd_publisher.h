@@ -23,7 +23,7 @@ struct RgbdFrameView {
 class RgbdPublisher {
  public:
   // Needs join_ros_graph() first.
-  explicit RgbdPublisher(const RgbdTopics& topics = {}, std::string frame_id = "head_rgbd_camera");
+  explicit RgbdPublisher(const RgbdTopics& topics = {}, std::string frame_id = kCameraFrameId);
   ~RgbdPublisher();
   RgbdPublisher(const RgbdPublisher&) = delete;
   RgbdPublisher& operator=(const RgbdPublisher&) = delete;

@@ -7,6 +7,9 @@
 
 namespace slamm::ros1 {
 
+// The frame id slamm's simulated head camera stamps its images with (the description's link).
+inline constexpr const char* kCameraFrameId = "head_rgbd_camera";
+
 struct RgbdTopics {
   std::string rgb = "/camera/rgb/image_color";
   std::string depth = "/camera/depth_registered/image_raw";

@@ -76,7 +76,6 @@ struct SimBaxterNode::Wire {
   bool enabled = true;
   std::vector<ArmGoal> pending;  // accepted, waiting for their start stamp
   std::vector<ArmGoal> active;   // what the robot's running trajectory came from
-  bool streaming = false;        // the running trajectory came from a JointCommand
   std::optional<robot::JointVector> streamed[2];  // latest JointCommand target per arm
   std::optional<hardware::GripperAction> gripper_request[2];
   std::optional<double> head_request;
@@ -187,7 +186,6 @@ struct SimBaxterNode::Wire {
     for (const ArmGoal& g : used) t.arm(g.side) = g.waypoints;
     const CommandResult r = robot.send_trajectory(t);
     active = std::move(used);
-    streaming = false;
     if (!r.ok()) end_active(nullptr, r);  // the shared safety layer refused it
   }
 
@@ -237,7 +235,6 @@ struct SimBaxterNode::Wire {
       target.reset();
     }
     const CommandResult r = robot.send_trajectory(t);
-    streaming = true;
     if (!r.ok()) ROS_WARN_STREAM("slamm sim: a JointCommand was refused: " << describe(r));
   }
 
