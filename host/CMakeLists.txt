@@ -42,6 +42,7 @@ add_library(slamm_host STATIC
   pipeline/run_figures.cpp
   pipeline/recorded_run.cpp
   pipeline/run_discovery.cpp
+  pipeline/command_queue.cpp
   pipeline/run_job.cpp
   pipeline/sim_bench.cpp
   pipeline/sim_job.cpp

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <deque>
 #include <limits>
 #include <stdexcept>
 
@@ -17,11 +16,9 @@
 #include "host/io/atomic_file.h"
 #include "host/io/frame_folder.h"
 #include "host/io/image_io.h"
+#include "host/pipeline/command_queue.h"
 #include "host/sim/render_world.h"
 #include "robot/hardware/sim_robot.h"
-#include "robot/planning/joint_space_planner.h"
-#include "robot/planning/manipulation_planner.h"
-#include "robot/planning/plan_commands.h"
 #include "robot/planning/planning_scene.h"
 #include "robot/sim/scene_parser.h"
 #include "robot/sim/shape_geometry.h"
@@ -33,8 +30,6 @@
 namespace slamm {
 namespace {
 
-using hardware::GripperAction;
-using hardware::JointTrajectory;
 using robot::Side;
 
 constexpr double kExploreAmplitude = 0.3;  // rad of head pan either side of straight ahead
@@ -83,25 +78,6 @@ nlohmann::json state_json(const robot::RobotState& s) {
           {"gripper", {s.gripper[0], s.gripper[1]}}};
 }
 
-// A step of the script the session runs, in order; plans expand into the others when they
-// start (they are planned from the state the robot is in by then).
-struct Action {
-  enum class Kind { explore, head, gripper, trajectory, plan };
-  Kind kind = Kind::head;
-  int frames = 0;     // explore
-  double angle = 0;   // head
-  Side side = Side::left;
-  GripperAction grip = GripperAction::close;
-  JointTrajectory trajectory;
-  std::string object;  // plan: a scene object by name (the world's truth is its estimate) ...
-  std::optional<planning::ObjectEstimate> estimate;  // ... or a perceived one
-  std::vector<planning::ObjectEstimate> obstacles;    // with a perceived target: the other objects
-  bool grasp = false;       // plan: a grasp when one fits, else a poke ...
-  bool grasp_only = false;  // ... or a failure
-  int group = -1;      // the plan this step came from (a failure drops the rest of it)
-  std::string label;
-};
-
 }  // namespace
 
 SimScript parse_sim_script(const std::string& text) {
@@ -149,31 +125,34 @@ struct SimSession::Impl {
       : scene(scene_in),
         robot(scene),
         renderer(context, scene, robot.model(), {.draw_robot = !hide_robot}),
-        planner(robot.model()),
+        commands(robot, scene),
         forced_frames(forced) {
-    planning::quiet_ompl_logging();
-    planning::seed_ompl(1);
-    const int explore_frames = forced.value_or(kSimExploreFrames);
+    // A named object is planned for where the physics has it when its plan starts, among the
+    // world's true objects; in a demo a plan that fails is skipped, in a single-plan script it
+    // ends the run.
+    const auto named_plan = [&](const std::string& object, bool grasp, bool demo) {
+      commands.plan((grasp ? "grasp " : "poke ") + object,
+                    [this, object] {
+                      const sim::Scene now = current_scene();
+                      return CommandQueue::PlanTarget{
+                          planning::planning_scene_from(now, object),
+                          planning::estimate_from_object(now.objects[*robot.world().find_object(object)])};
+                    },
+                    {.allow_grasp = grasp, .failure_is_result = demo});
+    };
     switch (script.kind) {
-      case SimScript::Kind::explore:
-        queue.push_back({.kind = Action::Kind::explore, .frames = explore_frames, .label = "explore"});
-        break;
+      case SimScript::Kind::explore: explore_frames = forced.value_or(kSimExploreFrames); break;
       case SimScript::Kind::poke:
       case SimScript::Kind::grasp:
         check_script_object(scene, script);
-        queue.push_back({.kind = Action::Kind::plan,
-                         .object = script.object,
-                         .grasp = script.kind == SimScript::Kind::grasp,
-                         .label = std::string(script.kind == SimScript::Kind::grasp ? "grasp " : "poke ") +
-                                  script.object});
+        named_plan(script.object, script.kind == SimScript::Kind::grasp, false);
         break;
       case SimScript::Kind::demo:
         check_script_object(scene, script);
-        queue.push_back({.kind = Action::Kind::explore, .frames = script.explore_frames, .label = "explore"});
-        queue.push_back({.kind = Action::Kind::head, .angle = 0, .label = "head to 0"});
+        explore_frames = script.explore_frames;
+        commands.head(0);
         for (const auto& o : scene.objects) {
-          if (!script.object.empty() && o.name != script.object) continue;
-          queue.push_back({.kind = Action::Kind::plan, .object = o.name, .label = "poke " + o.name});
+          if (script.object.empty() || o.name == script.object) named_plan(o.name, false, true);
         }
         break;
     }
@@ -186,72 +165,13 @@ struct SimSession::Impl {
     return s;
   }
 
-  void log_command(const std::string& label, const std::string& result) {
-    commands.push_back({{"frame", frame_index}, {"time", robot.time()}, {"command", label}, {"result", result}});
-  }
-
-  void fail_group(int group) {
-    std::erase_if(queue, [&](const Action& a) { return group >= 0 && a.group == group; });
-  }
-
-  // Plans a poke or grasp from the current state and puts its commands at the front.
-  void expand_plan(const Action& a) {
-    const sim::Scene now = current_scene();
-    planning::PlanRequest request;
-    request.current = robot.joint_state().position;
-    request.T_world_camera = renderer.head_camera_pose(request.current.head_pan);
-    request.allow_grasp = a.grasp;
-    // A perceived target is planned among the perceived obstacles and the table (whose place the
-    // robot is given, as its own base's); a named one among the world's true objects.
-    const planning::PlanningScene ps = a.estimate ? planning::planning_scene_from(now.T_world_torso, now.table, a.obstacles)
-                                                  : planning::planning_scene_from(now, a.object);
-    request.target = a.estimate ? *a.estimate
-                                : planning::estimate_from_object(now.objects[*robot.world().find_object(a.object)]);
-    last_plan_failure.reset();
-    const auto t0 = std::chrono::steady_clock::now();
-    const planning::PlanOutcome outcome = planner.plan(ps, request);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (!outcome.ok()) {
-      const std::string why = fmt::format("{}: {}", planning::to_string(outcome.failure().reason), outcome.failure().detail);
-      log_command(a.label, "planning failed: " + why);
-      last_plan_failure = why;
-      if (a.estimate) return;  // perception asked: the caller reads the failure
-      if (!demo_mode) throw std::runtime_error(fmt::format("{}: planning failed: {}", a.label, why));
-      std::fprintf(stdout, "%s: planning failed (%s); skipped\n", a.label.c_str(), why.c_str());
-      return;
-    }
-    const planning::ManipulationPlan& plan = outcome.plan();
-    if (a.grasp_only && plan.kind != planning::PlanKind::grasp) {
-      const std::string why = "no grasp fits: " + plan.timings.search;
-      log_command(a.label, "planning failed: " + why);
-      last_plan_failure = why;
-      return;
-    }
-    if (a.grasp && plan.kind != planning::PlanKind::grasp) {
-      std::fprintf(stdout, "%s: no grasp fits, the planner chose a poke (%s)\n", a.label.c_str(),
-                   plan.timings.search.c_str());
-    }
-    std::fprintf(stdout, "%s: %s with the %s arm, %.1f s (planned in %.0f ms)\n", a.label.c_str(),
-                 planning::to_string(plan.kind), robot::to_string(plan.arm), plan.duration(), ms);
-    std::fflush(stdout);
-    log_command(a.label, fmt::format("planned: {} with the {} arm, {:.2f} s", planning::to_string(plan.kind),
-                                     robot::to_string(plan.arm), plan.duration()));
-    const int group = next_group++;
-    std::vector<Action> steps;
-    for (planning::PlanCommand& c : planning::plan_commands(plan)) {
-      steps.push_back({.kind = c.kind == planning::PlanCommand::Kind::gripper ? Action::Kind::gripper
-                                                                              : Action::Kind::trajectory,
-                       .side = c.side,
-                       .grip = c.grip,
-                       .trajectory = std::move(c.trajectory),
-                       .group = group,
-                       .label = std::move(c.label)});
-    }
-    queue.insert(queue.begin(), steps.begin(), steps.end());
-  }
-
-  // Starts the next queued command when the robot is idle.
+  // Explores first (the head pans between -A and A, turning where it stops), then runs the queue.
   void drive() {
+    if (explore_frames > 0 && !exploring && frame_index == 0) {
+      exploring = true;
+      explore_end = explore_frames;
+      explore_target = -kExploreAmplitude;  // the first turn goes to +A
+    }
     if (exploring) {
       if (frame_index < explore_end) {
         if (!robot.poll().running()) {
@@ -262,51 +182,11 @@ struct SimSession::Impl {
         return;
       }
       exploring = false;
+      explore_frames = 0;
       if (robot.poll().running()) robot.stop();
-      log_command("explore", "done");
+      explore_log.push_back({{"frame", frame_index}, {"time", robot.time()}, {"command", "explore"}, {"result", "done"}});
     }
-    while (!robot.poll().running() && !queue.empty()) {
-      Action a = std::move(queue.front());
-      queue.pop_front();
-      hardware::CommandResult r;
-      switch (a.kind) {
-        case Action::Kind::explore:
-          exploring = true;
-          explore_end = frame_index + a.frames;
-          explore_target = -kExploreAmplitude;
-          drive();
-          return;
-        case Action::Kind::plan: expand_plan(a); continue;
-        case Action::Kind::head: r = robot.head_pan(a.angle); break;
-        case Action::Kind::gripper: r = robot.gripper(a.side, a.grip); break;
-        case Action::Kind::trajectory: r = robot.send_trajectory(a.trajectory); break;
-      }
-      if (!r.ok()) {
-        log_command(a.label, fmt::format("refused: {}: {}", hardware::to_string(r.error), r.detail));
-        std::fprintf(stdout, "%s refused: %s: %s\n", a.label.c_str(), hardware::to_string(r.error), r.detail.c_str());
-        fail_group(a.group);
-        continue;
-      }
-      running_label = a.label;
-      running_group = a.group;
-      log_command(a.label, "started");
-      return;
-    }
-  }
-
-  // After the physics step: report a command that ended badly.
-  void check_finished() {
-    const hardware::CommandStatus st = robot.poll();
-    if (running_label.empty() || st.state != hardware::CommandStatus::State::finished) return;
-    if (st.result.ok()) {
-      log_command(running_label, "done");
-    } else {
-      const std::string why = fmt::format("{}: {}", hardware::to_string(st.result.error), st.result.detail);
-      log_command(running_label, "failed: " + why);
-      std::fprintf(stdout, "%s failed: %s\n", running_label.c_str(), why.c_str());
-      fail_group(running_group);
-    }
-    running_label.clear();
+    commands.drive(frame_index);
   }
 
   void record_state() {
@@ -319,6 +199,8 @@ struct SimSession::Impl {
     j["velocity"] = state_json(js.velocity);
     joint_frames.push_back(std::move(j));
   }
+
+  bool idle() { return !exploring && explore_frames == 0 && commands.idle(); }
 
   bool step(const std::function<void(const SimRecord&)>& sink) {
     if (object_poses.empty()) object_poses.resize(scene.objects.size());
@@ -337,48 +219,36 @@ struct SimSession::Impl {
     const auto p0 = std::chrono::steady_clock::now();
     drive();
     robot.advance(sim_frame_seconds(scene));
-    check_finished();
+    commands.check_finished(frame_index);
     physics_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count();
     ++frame_index;
 
     if (forced_frames) return frame_index < *forced_frames;
-    const bool idle = !exploring && queue.empty() && !robot.poll().running();
-    if (!idle) {
-      settle = 0;
-    } else {
-      ++settle;
-    }
+    settle = idle() ? settle + 1 : 0;
     return settle < kSettleFrames && frame_index < kMaxFrames;
   }
 
   sim::Scene scene;
   hardware::SimRobot robot;
   SceneRenderer renderer;
-  planning::ManipulationPlanner planner;
+  CommandQueue commands;
   std::optional<int> forced_frames;
-  bool demo_mode = false;
-  std::optional<std::string> last_plan_failure;
-  std::deque<Action> queue;
+  int explore_frames = 0;  // still to start (the script's exploration comes first)
   bool exploring = false;
   int explore_end = 0;
   double explore_target = kExploreAmplitude;
-  std::string running_label;
-  int running_group = -1;
-  int next_group = 0;
+  std::vector<nlohmann::json> explore_log;
   int frame_index = 0;
   int settle = 0;
   double render_ms = 0, physics_ms = 0;
   std::vector<double> frame_times;
   std::vector<std::vector<nlohmann::json>> object_poses;
   std::vector<nlohmann::json> joint_frames;
-  std::vector<nlohmann::json> commands;
 };
 
 SimSession::SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
                        std::optional<int> frames, bool hide_robot)
-    : impl_(std::make_unique<Impl>(context, scene, script, frames, hide_robot)) {
-  impl_->demo_mode = script.kind == SimScript::Kind::demo;
-}
+    : impl_(std::make_unique<Impl>(context, scene, script, frames, hide_robot)) {}
 SimSession::~SimSession() = default;
 
 bool SimSession::step(const std::function<void(const SimRecord&)>& sink) { return impl_->step(sink); }
@@ -389,25 +259,21 @@ const robot::RobotModel& SimSession::robot_model() const { return impl_->robot.m
 void SimSession::manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
                             Manipulation kind) {
   const bool grasp = kind == Manipulation::grasp;
-  impl_->queue.push_back({.kind = Action::Kind::plan,
-                          .estimate = target,
-                          .obstacles = std::move(obstacles),
-                          .grasp = grasp,
-                          .grasp_only = grasp,
-                          .label = (grasp ? "grasp " : "poke ") + target.name});
+  impl_->commands.plan_perceived(target, std::move(obstacles), {.allow_grasp = grasp, .grasp_only = grasp});
   impl_->settle = 0;
 }
 
 void SimSession::look(double head_pan) {
-  impl_->queue.push_back({.kind = Action::Kind::head, .angle = head_pan, .label = fmt::format("head to {:.2f}", head_pan)});
+  impl_->commands.head(head_pan);
   impl_->settle = 0;
 }
 
-bool SimSession::idle() const {
-  return !impl_->exploring && impl_->queue.empty() && !impl_->robot.poll().running();
-}
+bool SimSession::idle() const { return impl_->idle(); }
 
-const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->last_plan_failure; }
+const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
+std::string SimSession::frame_source_note() const {
+  return fmt::format("render {:.0f} ms", impl_->render_ms / std::max(impl_->frame_index, 1));
+}
 double SimSession::render_ms() const { return impl_->render_ms; }
 double SimSession::physics_ms() const { return impl_->physics_ms; }
 
@@ -471,7 +337,12 @@ std::string SimSession::robot_json() const {
                    {"head_pan", "head_pan"},
                    {"gripper", "finger joint position per side [left, right] (m, 0 = closed)"}};
   out["frames"] = impl_->joint_frames;
-  out["commands"] = impl_->commands;
+  // The exploration's end, then the queue's commands, in the order they happened.
+  std::vector<nlohmann::json> log = impl_->explore_log;
+  log.insert(log.end(), impl_->commands.log().begin(), impl_->commands.log().end());
+  std::stable_sort(log.begin(), log.end(),
+                   [](const nlohmann::json& a, const nlohmann::json& b) { return a["frame"] < b["frame"]; });
+  out["commands"] = std::move(log);
   return out.dump(1) + "\n";
 }
 

@@ -1,0 +1,90 @@
+// The robot's to-do list during a run, for any backend of the hardware interface (the simulated
+// robot in-process, or a Baxter over ROS - the same queue drives both): head turns, gripper
+// actions, trajectories, and manipulation plans, which are planned only when they start - from
+// the joints the robot measures then, among the obstacles known then - and expand into the
+// commands they consist of. Commands run one at a time; a command that is refused or fails
+// drops the rest of its plan. Every command and how it ended is logged (robot.json's
+// `commands`).
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "robot/hardware/robot_interface.h"
+#include "robot/planning/manipulation_planner.h"
+#include "robot/planning/planning_scene.h"
+#include "robot/sim/scene.h"
+
+namespace slamm {
+
+class CommandQueue {
+ public:
+  // `workspace`: where the robot stands and the table (the scene's torso pose and table); it
+  // places the head camera for planning. Both references must outlive the queue.
+  CommandQueue(hardware::RobotInterface& robot, const sim::Scene& workspace);
+
+  // What a plan is made for, decided when it starts.
+  struct PlanTarget {
+    planning::PlanningScene scene;     // the table and the obstacles
+    planning::ObjectEstimate target;
+  };
+  struct PlanRequestOptions {
+    bool allow_grasp = false;  // a grasp when one fits, else a poke ...
+    bool grasp_only = false;   // ... or a failure
+    // A failed plan: recorded (last_plan_failure) and the queue goes on; false: it throws.
+    bool failure_is_result = true;
+  };
+  void plan(std::string label, std::function<PlanTarget()> target, PlanRequestOptions options);
+  // A perceived object among the other perceived ones and the workspace's table.
+  void plan_perceived(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
+                      PlanRequestOptions options);
+  void head(double angle);
+
+  // Starts queued commands while the robot is idle (plans expand first). `frame`: for the log.
+  void drive(int frame);
+  // After the robot moved on: logs a command that ended, and drops the rest of its plan when it
+  // ended badly. Returns that command's result (nullopt: none ended).
+  std::optional<hardware::CommandResult> check_finished(int frame);
+
+  bool empty() const { return queue_.empty(); }
+  // Nothing queued and nothing running.
+  bool idle() { return queue_.empty() && !robot_.poll().running(); }
+  // Why the latest plan failed; empty after one that succeeded.
+  const std::optional<std::string>& last_plan_failure() const { return last_plan_failure_; }
+  const std::vector<nlohmann::json>& log() const { return log_; }
+
+ private:
+  struct Step {
+    enum class Kind { head, gripper, trajectory, plan };
+    Kind kind = Kind::head;
+    double angle = 0;
+    robot::Side side = robot::Side::left;
+    hardware::GripperAction grip = hardware::GripperAction::close;
+    hardware::JointTrajectory trajectory;
+    std::function<PlanTarget()> target;
+    PlanRequestOptions plan;
+    int group = -1;  // the plan this step came from (a failure drops the rest of it)
+    std::string label;
+  };
+
+  void record(int frame, const std::string& label, const std::string& result);
+  void expand_plan(int frame, const Step& s);
+  void fail_group(int group);
+
+  hardware::RobotInterface& robot_;
+  const sim::Scene& workspace_;
+  planning::ManipulationPlanner planner_;
+  std::deque<Step> queue_;
+  std::optional<std::string> last_plan_failure_;
+  std::string running_label_;
+  int running_group_ = -1;
+  int next_group_ = 0;
+  std::vector<nlohmann::json> log_;
+};
+
+}  // namespace slamm
