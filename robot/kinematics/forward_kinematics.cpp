@@ -74,4 +74,13 @@ std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model, const RobotSt
   return poses;
 }
 
+RobotState interpolate(const RobotState& a, const RobotState& b, double f) {
+  RobotState s;
+  s.left = a.left + f * (b.left - a.left);
+  s.right = a.right + f * (b.right - a.right);
+  s.head_pan = a.head_pan + f * (b.head_pan - a.head_pan);
+  for (std::size_t k = 0; k < 2; ++k) s.gripper[k] = a.gripper[k] + f * (b.gripper[k] - a.gripper[k]);
+  return s;
+}
+
 }  // namespace slamm::robot

@@ -42,6 +42,9 @@ struct RobotState {
   std::array<double, 2> gripper{0, 0};  // finger joint position (m) per Side; 0 = closed
 };
 
+// a + f (b - a), joint by joint.
+RobotState interpolate(const RobotState& a, const RobotState& b, double f);
+
 // Pose of every link (indexed as description().links) through the whole tree; mimic joints
 // follow their masters, movable joints outside the arms, head and grippers stay at 0.
 std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model, const RobotState& state);

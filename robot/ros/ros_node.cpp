@@ -32,4 +32,6 @@ bool ros_graph_ok() { return ros::isInitialized() && ros::ok(); }
 
 std::string ros_master_uri() { return ros::master::getURI(); }
 
+double ros_time_now() { return ros::Time::now().toSec(); }
+
 }  // namespace slamm::ros1

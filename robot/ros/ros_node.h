@@ -19,4 +19,7 @@ bool ros_graph_ok();
 // The master this process talks to (ROS_MASTER_URI, or ROS's default).
 std::string ros_master_uri();
 
+// Seconds on the ROS clock (what message stamps carry). Needs join_ros_graph() first.
+double ros_time_now();
+
 }  // namespace slamm::ros1

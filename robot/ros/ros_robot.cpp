@@ -10,9 +10,11 @@
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -40,6 +42,7 @@ constexpr double kFingerMoveM = 2e-4;     // finger motion that counts as moving
 constexpr double kFingerSettleS = 0.3;    // still this long after moving: done
 constexpr double kFingerNoMoveS = 1.0;    // never moved in this long: already there, or blocked
 constexpr double kFingerTimeoutS = 5.0;
+constexpr double kHistoryS = 2.0;  // joint states kept for joint_state_at
 constexpr double kPanTolerance = 0.01;    // rad (tighter than baxter_interface's 0.14: the
                                           // camera's pose comes from this joint)
 constexpr double kPanStill = 0.05;        // rad/s
@@ -103,6 +106,9 @@ struct RosRobot::Wire {
   hardware::JointState state;
   JointStateParts seen;
   double last_arrival = -1;  // seconds_now() of the last message with an arm's joints
+  // The last kHistoryS of complete states, oldest first: what the robot looked like when a
+  // camera frame was taken (joint_state_at).
+  std::deque<hardware::JointState> history;
   std::string bad_message;   // why the last rejected joint state message was rejected
 
   CommandStatus status;
@@ -138,6 +144,11 @@ struct RosRobot::Wire {
     seen.head = seen.head || parts.head;
     state.time = msg.header.stamp.toSec();
     if (parts.arms[0] || parts.arms[1]) last_arrival = seconds_now();
+    if (complete()) {
+      if (!history.empty() && state.time < history.back().time) history.clear();  // the clock went back
+      history.push_back(state);
+      while (history.size() > 2 && history.back().time - history.front().time > kHistoryS) history.pop_front();
+    }
   }
 
   void publish_arm_position(Side s, const robot::JointVector& q) {
@@ -345,6 +356,22 @@ bool RosRobot::uses_trajectory_action() const { return !wire_->streaming; }
 hardware::JointState RosRobot::read_joint_state() {
   std::lock_guard lock(wire_->m);
   return wire_->state;
+}
+
+hardware::JointState RosRobot::joint_state_at(double stamp) {
+  std::lock_guard lock(wire_->m);
+  const std::deque<hardware::JointState>& h = wire_->history;
+  if (h.empty() || stamp >= h.back().time) return wire_->state;
+  if (stamp <= h.front().time) return h.front();
+  const auto after = std::lower_bound(h.begin(), h.end(), stamp,
+                                      [](const hardware::JointState& s, double t) { return s.time < t; });
+  const hardware::JointState& b = *after;
+  const hardware::JointState& a = *(after - 1);
+  const double f = b.time > a.time ? (stamp - a.time) / (b.time - a.time) : 1.0;
+  hardware::JointState out = b;
+  out.time = stamp;
+  out.position = robot::interpolate(a.position, b.position, f);
+  return out;
 }
 
 CommandResult RosRobot::start_trajectory(const hardware::JointTrajectory& trajectory) {

@@ -45,6 +45,12 @@ class RosRobot final : public hardware::RobotInterface {
   // True when trajectories go through the action (false: streamed JointCommands).
   bool uses_trajectory_action() const;
 
+  // The joints as they were at `stamp` (s on the ROS clock), interpolated between the joint
+  // states around it from the last 2 s: what the robot looked like in a camera frame with that
+  // stamp (its self-mask must match the image, not the robot some 100 ms later). Outside the
+  // history: the oldest state, or the newest.
+  hardware::JointState joint_state_at(double stamp);
+
  protected:
   hardware::JointState read_joint_state() override;
   hardware::CommandResult start_trajectory(const hardware::JointTrajectory& trajectory) override;
