@@ -3,7 +3,9 @@
 // JointCommand, head pan, grippers, enable/stop) and publishes its head camera - rgb8 colour,
 // 16UC1 depth in mm, CameraInfo - at the scene camera's rate (20 Hz) from the GPU renderer.
 // Simulated time keeps the wall clock's pace, or falls behind it where the machine cannot keep
-// up (rendering on lavapipe); messages carry wall-clock stamps. Runs until SIGINT/SIGTERM or
+// up; messages carry wall-clock stamps. The camera renders on a thread of its own and drops
+// frames where rendering (lavapipe) cannot keep its rate, so that the robot keeps its pace;
+// each frame is stamped with the moment its state was captured. Runs until SIGINT/SIGTERM or
 // for --duration simulated seconds.
 #pragma once
 
