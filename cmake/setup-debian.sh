@@ -29,11 +29,12 @@ libs+=(libspectra-dev)
 # ROS1 (issue 7; -DSLAMM_WITH_ROS=OFF builds without): gencpp and genaction generate Baxter's wire
 # messages and the trajectory action (robot/ros/msg, robot/ros/action) against the standard
 # messages' definitions and headers; roscpp and actionlib speak them, librosbag reads and writes
-# bags; rosmaster is the master the ROS tests start on loopback.
+# bags; rosmaster is the master the ROS tests start on loopback; tf2_msgs is /tf's message
+# (`slamm run --ros` publishes the learned objects' poses there).
 libs+=(python3-genmsg python3-gencpp libroscpp-core-dev libroscpp-dev libactionlib-dev
        librosbag-dev python3-rosmaster ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-trajectory-msgs
        ros-actionlib-msgs libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev
-       libtrajectory-msgs-dev libactionlib-msgs-dev)
+       libtrajectory-msgs-dev libactionlib-msgs-dev libtf2-msgs-dev)
 # Node.js for the Khronos glTF validator (npm package gltf-validator).
 node=()
 command -v node >/dev/null 2>&1 || node+=(nodejs)

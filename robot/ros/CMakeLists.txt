@@ -74,7 +74,7 @@ add_custom_target(slamm_ros_msgs_gen DEPENDS ${msg_headers})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ROSCPP REQUIRED IMPORTED_TARGET GLOBAL roscpp)
 pkg_check_modules(ACTIONLIB REQUIRED IMPORTED_TARGET GLOBAL actionlib)
-pkg_check_modules(ROS_MSGS REQUIRED IMPORTED_TARGET GLOBAL std_msgs sensor_msgs trajectory_msgs actionlib_msgs)
+pkg_check_modules(ROS_MSGS REQUIRED IMPORTED_TARGET GLOBAL std_msgs sensor_msgs trajectory_msgs actionlib_msgs tf2_msgs)
 add_library(slamm_ros_msgs INTERFACE)
 target_include_directories(slamm_ros_msgs INTERFACE ${gen_dir})
 target_link_libraries(slamm_ros_msgs INTERFACE PkgConfig::ROS_MSGS)
@@ -95,12 +95,15 @@ endfunction()
 #   slamm_ros_camera the camera on the wire: RgbdSubscriber (colour + depth + CameraInfo, paired
 #                    and decoded) and RgbdPublisher (what the simulated camera speaks through)
 #   slamm_ros_sim    SimBaxterNode: the simulated robot behind Baxter's wire contract
+#   slamm_ros_status RunStatusPublisher: `slamm run --ros`'s state and the learned objects on /tf
 slamm_ros_library(slamm_ros_node ros_node.cpp baxter_wire.cpp joint_messages.cpp)
 target_link_libraries(slamm_ros_node PUBLIC slamm_hardware)
 slamm_ros_library(slamm_ros_robot ros_robot.cpp)
 target_link_libraries(slamm_ros_robot PUBLIC slamm_hardware PRIVATE slamm_ros_node)
 slamm_ros_library(slamm_ros_camera rgbd_subscriber.cpp rgbd_publisher.cpp rgbd_pairing.cpp rgbd_messages.cpp)
 slamm_ros_library(slamm_ros_sim sim_baxter_node.cpp)
+slamm_ros_library(slamm_ros_status run_status_publisher.cpp)
+target_link_libraries(slamm_ros_status PUBLIC Eigen3::Eigen)
 
 # librosbag_storage: its pkg-config file requires a pluginlib.pc Debian does not ship, and its
 # headers include pluginlib's, class_loader's and their ROS 2 helpers' (debian-stack.md). So the
