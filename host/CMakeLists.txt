@@ -93,10 +93,12 @@ target_link_libraries(slamm_host PUBLIC slamm_sim_robot slamm_planning)
 target_link_libraries(slamm_host PUBLIC slamm_discovery)
 # ROS1 (issue 7): `slamm sim --ros` (pipeline/sim_ros_job) puts the simulated Baxter and its camera
 # on the wire through robot/ros; rosbags are data sets (io/bag_dataset) and `slamm sim --out-bag`
-# records one; io/ros_camera takes a live camera's frames.
+# records one; io/ros_camera takes a live camera's frames; `slamm run --ros` (pipeline/ros_session)
+# runs the loop on the robot and camera over ROS.
 if(SLAMM_WITH_ROS)
-  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp io/bag_dataset.cpp io/ros_camera.cpp)
-  target_link_libraries(slamm_host PUBLIC slamm_ros_sim slamm_ros_bag slamm_ros_camera)
+  target_sources(slamm_host PRIVATE pipeline/sim_ros_job.cpp io/bag_dataset.cpp io/ros_camera.cpp
+                                    pipeline/ros_session.cpp)
+  target_link_libraries(slamm_host PUBLIC slamm_ros_sim slamm_ros_bag slamm_ros_camera slamm_ros_robot slamm_ros_status)
   target_compile_definitions(slamm_host PUBLIC SLAMM_WITH_ROS=1)
 endif()
 

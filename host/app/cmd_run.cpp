@@ -2,6 +2,8 @@
 // the whole loop on the simulated robot (host/pipeline/run_job.h).
 // `slamm run --out OUT --dataset DIR|FILE.bag` or `--bag FILE [--rgb-topic T --depth-topic T
 // --info-topic T]`: the loop on a recorded sequence, no robot (host/pipeline/recorded_run.h).
+// `slamm run --ros --out OUT [--scene FILE] [topics] [--watchdog S]`: the loop live, on a Baxter
+// and a camera on the ROS graph (host/pipeline/ros_session.h).
 #include <memory>
 
 #include "host/app/commands.h"
@@ -20,13 +22,18 @@ struct RunCommandOptions {
   std::optional<double> depth_scale;
   ros1::RgbdTopics topics;
   std::optional<int> explore_frames;
+  bool watchdog_set = false;
 };
 
 void run_command(const RunCommandOptions& o) {
   catch_interrupts();  // the loop stops between frames (the jobs check), never mid-write
   if (o.dataset && o.bag) throw InputError("--bag", "give --dataset or --bag, not both");
+  if (o.sim.ros && (o.dataset || o.bag)) throw InputError("--ros", "a live run reads no recording: drop --dataset/--bag");
+  if (!o.sim.ros && o.watchdog_set) throw InputError("--watchdog", "goes with --ros");
   if (!o.dataset && !o.bag) {
     RunOptions sim = o.sim;
+    sim.topics = o.topics;
+    if (o.sim.ros) sim.explore_frames = 40;  // stop-and-go: one sweep of the head (ros_session.h)
     if (o.explore_frames) sim.explore_frames = *o.explore_frames;
     run_loop(sim);
     return;
@@ -54,8 +61,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--scene", o->scene, "Scene file (default: the embedded table-top scene)");
   cmd->add_option("--explore-frames", all->explore_frames,
-                  "Frames of head panning over the table (default 120); recorded: the first frames, before "
-                  "anything moves (default 60)");
+                  "Frames of head panning over the table (default 120); --ros: stop-and-go steps of one sweep "
+                  "(default 40); recorded: the first frames, before anything moves (default 60)");
   cmd->add_option("--discovery-frames", o->discovery_frames, "K: exploration frames that discovery uses")
       ->capture_default_str();
   cmd->add_option("--resolution", o->resolution, "Voxels per side of the scene's TSDF")->capture_default_str();
@@ -66,9 +73,16 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--format", all->format, "With --dataset: auto, frames, tum or bag")
       ->transform(CLI::CheckedTransformer(io::dataset_format_names(), CLI::ignore_case));
   cmd->add_option("--depth-scale", all->depth_scale, "With --dataset: metres per raw depth unit")->check(CLI::PositiveNumber);
-  cmd->add_option("--rgb-topic", all->topics.rgb, "A bag's colour topic")->capture_default_str();
-  cmd->add_option("--depth-topic", all->topics.depth, "A bag's registered depth topic")->capture_default_str();
-  cmd->add_option("--info-topic", all->topics.info, "A bag's CameraInfo topic")->capture_default_str();
+  cmd->add_flag("--ros", o->ros,
+                "Live: a Baxter (robot/limb/*/follow_joint_trajectory, /robot/joint_states) and an RGB-D camera on "
+                "ROS_MASTER_URI; --scene places the robot and the table");
+  cmd->add_option("--watchdog", o->watchdog_s, "With --ros: joint states this many seconds old while the robot moves stop the run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str()
+      ->each([all](const std::string&) { all->watchdog_set = true; });
+  cmd->add_option("--rgb-topic", all->topics.rgb, "The camera's (--ros) or a bag's colour topic")->capture_default_str();
+  cmd->add_option("--depth-topic", all->topics.depth, "The camera's or a bag's registered depth topic")->capture_default_str();
+  cmd->add_option("--info-topic", all->topics.info, "The camera's or a bag's CameraInfo topic")->capture_default_str();
   cmd->callback([all] { run_command(*all); });
 }
 

@@ -38,12 +38,16 @@
 #include "host/objects/object_learner.h"
 #include "host/pipeline/run_discovery.h"
 #include "host/pipeline/run_figures.h"
+#include "host/pipeline/run_session.h"
 #include "host/pipeline/sim_job.h"
 #include "host/sim/render_world.h"
 #include "host/slam/scene_slam.h"
 #include "host/slam/volume_fit.h"
 #include "host/verify/candidate_verdicts.h"
 #include "robot/sim/scene_parser.h"
+#if SLAMM_WITH_ROS
+#include "host/pipeline/ros_session.h"
+#endif
 
 namespace slamm {
 namespace {
@@ -58,6 +62,7 @@ constexpr double kSceneDepth = 2.0;
 // show in the simulator's instance masks of the discovery frames.
 std::string truth_of(const discovery::Candidate& c, const discovery::LabelVideo& labels,
                      const std::vector<Image<std::uint32_t>>& masks, const sim::Scene& scene) {
+  if (masks.empty()) return "unknown";  // no simulator in-process: no truth
   std::map<std::uint32_t, std::size_t> votes;
   for (std::size_t t = 0; t < labels.size(); ++t) {
     for (int y = 0; y < labels[t].rows; ++y) {
@@ -142,6 +147,20 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
   return j;
 }
 
+// The simulator in-process, or (--ros) the robot and camera on the ROS graph.
+std::unique_ptr<RunSession> open_session(engine::Context& context, const sim::Scene& scene, const RunOptions& o) {
+  if (!o.ros) return std::make_unique<SimSession>(context, scene, SimScript{}, o.explore_frames);
+#if SLAMM_WITH_ROS
+  RosSessionOptions r;
+  r.topics = o.topics;
+  r.explore_frames = o.explore_frames;
+  r.watchdog_s = o.watchdog_s;
+  return std::make_unique<RosSession>(scene, r);
+#else
+  throw InputError("--ros", "this slamm was built without ROS (-DSLAMM_WITH_ROS=OFF)");
+#endif
+}
+
 struct Exploration {
   discovery::DiscoveryVideo video;
   std::vector<Image<std::uint32_t>> masks;  // ground truth of the video's frames, for evaluation
@@ -167,8 +186,11 @@ void run_loop(const RunOptions& o) {
   if (ec) throw InputError(o.out, "cannot create the output folder");
 
   engine::Context context;
-  SimSession session(context, scene, SimScript{}, o.explore_frames);
+  const std::unique_ptr<RunSession> session_ptr = open_session(context, scene, o);
+  RunSession& session = *session_ptr;
   const Intrinsics k = session.intrinsics();
+  // Without a simulator in-process there is no ground truth to evaluate against.
+  const bool truth = !o.ros;
   std::optional<SceneSlam> slam;
   Exploration ex;
   ex.video.K = k;
@@ -178,6 +200,7 @@ void run_loop(const RunOptions& o) {
   ProgressLine progress;
   // Explore: E and F on every frame.
   progress.note(fmt::format("explore: {} frames", o.explore_frames));
+  session.report_status(nlohmann::json{{"state", "explore"}, {"frames", o.explore_frames}}.dump());
   const auto explore_start = Clock::now();
   for (int i = 0; i < o.explore_frames; ++i) {
     stop_if_interrupted(fmt::format("while exploring (frame {})", i));
@@ -198,7 +221,7 @@ void run_loop(const RunOptions& o) {
                                   tracking_label(report, i == 0)));
       if (i % stride == 0 && static_cast<int>(ex.video.frames.size()) < o.discovery_frames) {
         ex.video.frames.push_back(discovery_frame(f, report.world_from_camera));
-        ex.masks.push_back(f.mask);
+        if (truth) ex.masks.push_back(f.mask);
         ex.raw_depth.push_back(f.depth_mm);
         ex.raw_rgba.push_back(f.rgba);
       }
@@ -207,6 +230,7 @@ void run_loop(const RunOptions& o) {
   const double explore_s = ms_since(explore_start) / 1000;
   progress.note(fmt::format("explore: done in {:.1f} s, {} tracking failures", explore_s, ex.tracking_failures));
   progress.update("[discover] spectral segments of the exploration frames", true);
+  session.report_status(nlohmann::json{{"state", "discover"}}.dump());
 
   // Discover: D on the K frames.
   const RunDiscovery found = discover_candidates(ex.video);
@@ -272,7 +296,7 @@ void run_loop(const RunOptions& o) {
         slam->view_frame(f.depth_mm, f.rgba, pose);
         const MotionSegmentation motion = watch.observe(*slam, *r.joints);
         gamma_ms.push_back(watch.gpu_ms());
-        w.truth_poses = *r.object_poses;
+        if (r.object_poses) w.truth_poses = *r.object_poses;
         const cv::Mat1b fresh = fresh_motion(motion.mask);
         if (verify) verdicts.observe(frame, fresh, pose, i);
         if (learner) {
@@ -288,10 +312,10 @@ void run_loop(const RunOptions& o) {
         if (session.idle()) w.last_live = io::bgr_from_rgba(f.rgba);
         ex.trajectory.push_back({r.time, pose});
         watch_ms.push_back(ms_since(t0));
-        progress.update(fmt::format("[{} {}/{}: {}] frame {}  watch {:.0f} ms (Gamma {:.1f} ms on the GPU), render {:.0f} ms, "
+        progress.update(fmt::format("[{} {}/{}: {}] frame {}  watch {:.0f} ms (Gamma {:.1f} ms on the GPU), {}, "
                                     "motion regions {}{}",
                                     verify ? "poke" : "grasp", i + 1, candidates.size(), estimates[i].name, frame,
-                                    watch_ms.back(), gamma_ms.back(), session.render_ms() / (frame + 1),
+                                    watch_ms.back(), gamma_ms.back(), session.frame_source_note(),
                                     motion.regions.size(), learner ? fmt::format(", learning {:.0f} ms", learn_ms.back()) : ""));
       });
       ++frame;
@@ -316,6 +340,8 @@ void run_loop(const RunOptions& o) {
     std::size_t report;  // its entry in `learned`
   };
   std::vector<LearnedObject> kept;
+  // The robot or the camera went away (SessionLost): the run stops there and reports what it has.
+  std::optional<std::string> lost;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     // The candidate's 3D model learns from the poke's frames too: if it moves it is an object,
     // and what it showed while moving is what is known of it.
@@ -328,8 +354,18 @@ void run_loop(const RunOptions& o) {
       learner.reset();
       learn_failure = e.what();
     }
-    session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::poke);
-    const Watched w = watch_manipulation(i, learner.get(), true, o.max_manipulation_frames);
+    session.report_status(nlohmann::json{{"state", "manipulate"}, {"candidate", estimates[i].name},
+                                         {"index", i + 1}, {"of", candidates.size()}}.dump());
+    Watched w;
+    try {
+      session.manipulate(estimates[i], others_than(i), RunSession::Manipulation::poke);
+      w = watch_manipulation(i, learner.get(), true, o.max_manipulation_frames);
+    } catch (const SessionLost& e) {
+      lost = e.what();
+      outcome[i] = "stopped: " + *lost;
+      progress.note(fmt::format("manipulate {}: {}", estimates[i].name, outcome[i]));
+      break;
+    }
     if (session.last_plan_failure()) {
       outcome[i] = "unreachable: " + *session.last_plan_failure();
     } else if (w.frames >= o.max_manipulation_frames) {
@@ -344,6 +380,11 @@ void run_loop(const RunOptions& o) {
       learned.push_back(learn_report(o.out, static_cast<int>(learned.size()), candidates[i],
                                      truth_of(candidates[i], labels, ex.masks, scene), learner.get(), learn_failure,
                                      w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "poke"));
+      if (learned.back()["learned"].get<bool>()) {
+        const int id = learned.back()["id"].get<int>();
+        session.report_object(id, ex.slam_from_head.inverse() * learner->model().world_from_object());
+        session.report_status(nlohmann::json{{"state", "learned"}, {"object", id}, {"file", learned.back()["file"]}}.dump());
+      }
       if (learner && o.grasp) kept.push_back({i, std::move(learner), learned.size() - 1});
     }
   }
@@ -354,9 +395,10 @@ void run_loop(const RunOptions& o) {
   std::sort(kept.begin(), kept.end(), [&](const LearnedObject& a, const LearnedObject& b) {
     return boxes[a.candidate].extents.head<2>().minCoeff() < boxes[b.candidate].extents.head<2>().minCoeff();
   });
+  if (lost) kept.clear();
   for (LearnedObject& l : kept) {
     const std::size_t i = l.candidate;
-    session.manipulate(estimates[i], others_than(i), SimSession::Manipulation::grasp);
+    session.manipulate(estimates[i], others_than(i), RunSession::Manipulation::grasp);
     const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {
       progress.note(fmt::format("grasp {}: {}", estimates[i].name, *session.last_plan_failure()));
@@ -374,6 +416,7 @@ void run_loop(const RunOptions& o) {
   int verified = 0;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const CandidateEvidence& e = verdicts.evidence()[i];
+    if (outcome[i].empty()) outcome[i] = "not manipulated: the run stopped";
     const bool reached = outcome[i] == "poked";
     const std::string verdict = !reached ? "unverified" : e.verified(verdicts.params()) ? "verified" : "rejected";
     verified += verdict == "verified";
@@ -413,6 +456,7 @@ void run_loop(const RunOptions& o) {
                                                        {"gamma_gpu", summary_json(gamma_ms)},
                                                        {"learn_frame", summary_json(learn_ms)}}},
                                        {"per_object_frame_ms", summary_json(learn_ms)},
+                                       {"stopped", lost ? nlohmann::json(*lost) : nlohmann::json(nullptr)},
                                        {"truth_note", "name_gt and surface_error_mm come from the simulator, for evaluation"}}
                             .dump(1) + "\n");
   io::write_tum_trajectory(o.out / "trajectory.txt", ex.trajectory);
@@ -429,6 +473,10 @@ void run_loop(const RunOptions& o) {
                                  {"gamma_gpu", summary_json(gamma_ms)}}}};
   io::write_text_atomic(o.out / "metrics.json", metrics.dump(2) + "\n");
   progress.note(fmt::format("verify: {} of {} candidates verified; wrote {}", verified, candidates.size(), o.out.string()));
+  session.report_status(nlohmann::json{{"state", lost ? "stopped" : "done"}, {"verified", verified}}.dump());
+  if (lost) {
+    throw SessionLost(fmt::format("the run stopped: {} (what it learned until then is in {})", *lost, o.out.string()));
+  }
 }
 
 }  // namespace slamm

@@ -24,11 +24,14 @@
 //   OUT/figures/            discovery overlays; per candidate the frame of its strongest motion
 //                           (live frame, motion regions, Gamma's contours, its footprint); per
 //                           object its last tracking mask and its model's Phong-shaded ray cast
+// With `ros` the same loop runs on a Baxter and a camera on the ROS graph (ros_session.h).
 // Not yet: the level set (G, L, H) as the objects' tracking mask, grasps, the pipelined scheduler.
 #pragma once
 
 #include <filesystem>
 #include <optional>
+
+#include "robot/ros/rgbd_topics.h"
 
 namespace slamm {
 
@@ -45,9 +48,16 @@ struct RunOptions {
   // of the camera. Off by default: the learner loses the object when it is lifted and the hand
   // hides it through the view (see the closing note of session 7).
   bool grasp = false;
+  // The robot and camera over ROS (host/pipeline/ros_session.h) instead of the simulator
+  // in-process; `scene` then only places the robot and the table (its objects are not read).
+  bool ros = false;
+  ros1::RgbdTopics topics;   // with ros: the camera's topics
+  double watchdog_s = 0.5;   // with ros: joint states this old while the robot moves: it is gone
 };
 
-// Throws InputError / SceneError on bad input, std::runtime_error when a stage cannot go on.
+// Throws InputError / SceneError on bad input, std::runtime_error when a stage cannot go on;
+// SessionLost (run_session.h) when the robot or the camera is gone mid-run, after writing the
+// report of what was done until then (the models already exported stay).
 void run_loop(const RunOptions& options);
 
 }  // namespace slamm

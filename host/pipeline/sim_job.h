@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "engine/context.h"
+#include "host/pipeline/run_session.h"
 #include "host/sim/scene_renderer.h"
 #include "robot/planning/planning_scene.h"
 #include "robot/sim/scene.h"
@@ -61,19 +62,8 @@ struct SimOptions {
 // with one-line messages on bad input.
 void run_sim(const SimOptions& options);
 
-// One recorded frame as the session hands it to its sink.
-struct SimRecord {
-  int index = 0;
-  double time = 0;  // simulated seconds
-  const SimFrame* frame = nullptr;
-  const robot::RobotState* joints = nullptr;  // the state the frame shows
-  // Every object's true pose then (the scene's order): the simulator's ground truth, for
-  // evaluating what was learned, never for the pipeline to read.
-  const std::vector<sim::Pose>* object_poses = nullptr;
-};
-
 // The simulated world under a script, one camera frame at a time (for run_sim and the bench).
-class SimSession {
+class SimSession final : public RunSession {
  public:
   // Checks the script against the scene (unknown object names throw InputError). With
   // `frames`, exactly that many frames (explore pans for all of them); without, the script
@@ -82,33 +72,26 @@ class SimSession {
   // move with no robot in view, for `slamm run --dataset`'s tests.
   SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
              std::optional<int> frames = std::nullopt, bool hide_robot = false);
-  ~SimSession();
+  ~SimSession() override;
   SimSession(const SimSession&) = delete;
   SimSession& operator=(const SimSession&) = delete;
 
   // Renders the current state (frame `index`), hands it to `sink`, then drives the script and
   // advances the physics by one frame. Returns false after the last frame.
-  bool step(const std::function<void(const SimRecord&)>& sink);
+  bool step(const std::function<void(const SimRecord&)>& sink) override;
 
-  const sim::Scene& scene() const;
-  const Intrinsics& intrinsics() const;
-  const robot::RobotModel& robot_model() const;
+  const sim::Scene& scene() const override;
+  const Intrinsics& intrinsics() const override;
+  const robot::RobotModel& robot_model() const override;
 
-  // Queues a manipulation of a perceived object (`slamm run`): planned when it starts, from the
-  // robot's state then, among the table and `obstacles` (the other perceived objects), not the
-  // world's truth. If planning fails the session goes on idle and last_plan_failure() says why.
-  enum class Manipulation {
-    poke,
-    grasp,  // grasp, lift and turn the object in front of the head camera; no grasp fits: a failure
-  };
+  // RunSession: the manipulations are planned among the table and the given obstacles, not the
+  // world's truth.
   void manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                  Manipulation kind);
-  // Queues turning the head to a pan angle (radians).
-  void look(double head_pan);
-  // Nothing queued, running or exploring.
-  bool idle() const;
-  // Why the latest plan failed; empty after one that succeeded.
-  const std::optional<std::string>& last_plan_failure() const;
+                  Manipulation kind) override;
+  void look(double head_pan) override;
+  bool idle() const override;
+  const std::optional<std::string>& last_plan_failure() const override;
+  std::string frame_source_note() const override;
   // JSON text of objects.json / robot.json for the frames stepped so far.
   std::string objects_json() const;
   std::string robot_json() const;
