@@ -191,5 +191,14 @@ if(SLAMM_WITH_ROS)
   target_link_libraries(test_ros_bag PRIVATE slamm_test_support slamm_ros_bag slamm_rosbag slamm_warnings)
   gtest_discover_tests(test_ros_bag DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "ros" TIMEOUT 600 ENVIRONMENT "${SLAMM_TEST_ENV}")
+
+  # `slamm run --ros` against `slamm sim --ros` over a master the test starts: the same objects as
+  # the in-process run, and the run's stop when the robot dies (minutes: slow).
+  add_executable(test_run_ros ros/test_run_ros.cpp ros/ros_test_graph.cpp)
+  target_compile_definitions(test_run_ros PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_run_ros PRIVATE slamm_test_support GTest::gtest_main slamm_warnings)
+  add_dependencies(test_run_ros slamm)
+  add_test(NAME test_run_ros COMMAND test_run_ros)
+  set_tests_properties(test_run_ros PROPERTIES LABELS "ros;e2e;slow" TIMEOUT 1200 ENVIRONMENT "${SLAMM_TEST_ENV}")
 endif()
 
