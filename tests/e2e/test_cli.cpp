@@ -159,5 +159,20 @@ TEST(Cli, ARecordedRunNeedsFramesToWatchAfterItsExploration) {
                         "--grasp: a recorded run has no robot");
 }
 
+// `slamm run --ros`'s bad inputs; the live run itself is tests/ros/test_run_ros.cpp.
+TEST(Cli, ALiveRunOverRosRefusesWhatDoesNotGoWithIt) {
+  const TempDir out;
+  const std::string o = " --out '" + out.path().string() + "'";
+  expect_one_line_error(run_slamm("run --watchdog 2" + o), "--watchdog: goes with --ros");
+#if SLAMM_WITH_ROS
+  expect_one_line_error(run_slamm("run --ros --dataset /tmp" + o), "--ros: a live run reads no recording");
+  // No master: one line naming where it looked.
+  expect_one_line_error(run_slamm("run --ros" + o, "ROS_MASTER_URI=http://127.0.0.1:9"),
+                        "no ROS master answers at http://127.0.0.1:9");
+#else
+  expect_one_line_error(run_slamm("run --ros" + o), "built without ROS");
+#endif
+}
+
 }  // namespace
 }  // namespace slamm
