@@ -51,7 +51,6 @@ class CommandQueue {
   // ended badly. Returns that command's result (nullopt: none ended).
   std::optional<hardware::CommandResult> check_finished(int frame);
 
-  bool empty() const { return queue_.empty(); }
   // Nothing queued and nothing running.
   bool idle() { return queue_.empty() && !robot_.poll().running(); }
   // Why the latest plan failed; empty after one that succeeded.

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 
 #include "host/io/ros_camera.h"
 #include "host/pipeline/command_queue.h"
@@ -97,7 +97,9 @@ struct RosSession::Impl {
     frame.depth_mm = std::move(f.depth);
     frame.rgba = std::move(f.rgba);
     // The sensor's depth in metres too (discovery reads it), as the simulator's frames carry it.
-    frame.depth = Image<float>(frame.depth_mm.width, frame.depth_mm.height);
+    if (frame.depth.width != frame.depth_mm.width || frame.depth.height != frame.depth_mm.height) {
+      frame.depth = Image<float>(frame.depth_mm.width, frame.depth_mm.height);  // once: the buffer is reused
+    }
     for (std::size_t p = 0; p < frame.depth.size(); ++p) frame.depth.pixels[p] = 0.001f * frame.depth_mm.pixels[p];
     joints = js.position;
     sink(SimRecord{index, f.timestamp, &frame, &joints, nullptr});

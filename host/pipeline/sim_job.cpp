@@ -165,24 +165,19 @@ struct SimSession::Impl {
     return s;
   }
 
-  // Explores first (the head pans between -A and A, turning where it stops), then runs the queue.
+  // Explores first - frames [0, explore_frames): the head pans between -A and A, turning where
+  // it stops - then runs the queue.
   void drive() {
-    if (explore_frames > 0 && !exploring && frame_index == 0) {
-      exploring = true;
-      explore_end = explore_frames;
-      explore_target = -kExploreAmplitude;  // the first turn goes to +A
-    }
-    if (exploring) {
-      if (frame_index < explore_end) {
-        if (!robot.poll().running()) {
-          explore_target = -explore_target;
-          const auto r = robot.head_pan(explore_target);
-          if (!r.ok()) throw std::runtime_error(fmt::format("explore: head pan refused: {}", r.detail));
-        }
-        return;
+    if (frame_index < explore_frames) {
+      if (!robot.poll().running()) {
+        explore_target = -explore_target;
+        const auto r = robot.head_pan(explore_target);
+        if (!r.ok()) throw std::runtime_error(fmt::format("explore: head pan refused: {}", r.detail));
       }
-      exploring = false;
-      explore_frames = 0;
+      return;
+    }
+    if (explore_frames > 0 && !explored) {
+      explored = true;
       if (robot.poll().running()) robot.stop();
       explore_log.push_back({{"frame", frame_index}, {"time", robot.time()}, {"command", "explore"}, {"result", "done"}});
     }
@@ -200,7 +195,7 @@ struct SimSession::Impl {
     joint_frames.push_back(std::move(j));
   }
 
-  bool idle() { return !exploring && explore_frames == 0 && commands.idle(); }
+  bool idle() { return (explore_frames == 0 || explored) && commands.idle(); }
 
   bool step(const std::function<void(const SimRecord&)>& sink) {
     if (object_poses.empty()) object_poses.resize(scene.objects.size());
@@ -233,10 +228,9 @@ struct SimSession::Impl {
   SceneRenderer renderer;
   CommandQueue commands;
   std::optional<int> forced_frames;
-  int explore_frames = 0;  // still to start (the script's exploration comes first)
-  bool exploring = false;
-  int explore_end = 0;
-  double explore_target = kExploreAmplitude;
+  int explore_frames = 0;  // the script's exploration comes first, over these frames
+  bool explored = false;   // its end was handled (the head stopped, logged)
+  double explore_target = -kExploreAmplitude;  // the first turn goes to +A
   std::vector<nlohmann::json> explore_log;
   int frame_index = 0;
   int settle = 0;
