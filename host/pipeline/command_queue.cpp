@@ -12,8 +12,8 @@
 
 namespace slamm {
 
-CommandQueue::CommandQueue(hardware::RobotInterface& robot, const sim::Scene& workspace)
-    : robot_(robot), workspace_(workspace), planner_(robot.model()) {
+CommandQueue::CommandQueue(hardware::RobotInterface& robot, const sim::Scene& workspace, planning::PlannerOptions planner)
+    : robot_(robot), workspace_(workspace), planner_(robot.model(), std::move(planner)) {
   planning::quiet_ompl_logging();
   planning::seed_ompl(1);
 }
@@ -52,6 +52,7 @@ void CommandQueue::expand_plan(int frame, const Step& s) {
   request.allow_grasp = s.plan.allow_grasp || s.plan.grasp_only;
   request.target = what.target;
   last_plan_failure_.reset();
+  dropped_.reset();
   const auto t0 = std::chrono::steady_clock::now();
   const planning::PlanOutcome outcome = planner_.plan(what.scene, request);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -86,7 +87,8 @@ void CommandQueue::expand_plan(int frame, const Step& s) {
                      .grip = c.grip,
                      .trajectory = std::move(c.trajectory),
                      .group = group,
-                     .label = std::move(c.label)});
+                     .label = std::move(c.label),
+                     .holds_object = c.holds_object});
   }
   queue_.insert(queue_.begin(), steps.begin(), steps.end());
 }
@@ -110,23 +112,59 @@ void CommandQueue::drive(int frame) {
     }
     running_label_ = s.label;
     running_group_ = s.group;
+    running_kind_ = s.kind;
+    running_side_ = s.side;
+    running_holds_ = s.holds_object;
     record(frame, s.label, "started");
     return;
   }
 }
 
+void CommandQueue::watch_grip(int frame, hardware::CommandStatus& status) {
+  // The close itself is judged once it ended (the fingers pass every opening on their way);
+  // what comes after it, on every frame while it runs.
+  const bool closing = running_kind_ == Step::Kind::gripper;
+  if (!running_holds_ || (closing && !(status.state == hardware::CommandStatus::State::finished && status.result.ok())))
+    return;
+  const robot::RobotDescription& d = robot_.model().description();
+  const double closed_end = d.joints[*robot_.model().joint_index(d.gripper(running_side_).finger_joint)].limits.lower;
+  const double opening = robot_.joint_state().position.gripper[static_cast<std::size_t>(running_side_)] - closed_end;
+  if (opening >= kEmptyGripM) return;
+  dropped_ = fmt::format("{} ({} fingers {:.1f} mm from closed)",
+                         closing ? "the fingers closed on nothing" : "the object slipped out during " + running_label_,
+                         robot::to_string(running_side_), opening * 1e3);
+  record(frame, running_label_, "dropped: " + *dropped_);
+  std::fprintf(stdout, "%s: dropped: %s\n", running_label_.c_str(), dropped_->c_str());
+  running_holds_ = false;
+  release_pending_ = true;
+  if (status.running()) {
+    robot_.stop();  // the arm holds where it is; turning an empty gripper shows nothing
+    status = robot_.poll();
+  }
+}
+
 std::optional<hardware::CommandResult> CommandQueue::check_finished(int frame) {
-  const hardware::CommandStatus st = robot_.poll();
-  if (running_label_.empty() || st.state != hardware::CommandStatus::State::finished) return std::nullopt;
+  hardware::CommandStatus st = robot_.poll();
+  if (running_label_.empty()) return std::nullopt;
+  watch_grip(frame, st);
+  if (st.state != hardware::CommandStatus::State::finished) return std::nullopt;
   if (st.result.ok()) {
     record(frame, running_label_, "done");
   } else {
     const std::string why = fmt::format("{}: {}", hardware::to_string(st.result.error), st.result.detail);
     record(frame, running_label_, "failed: " + why);
     std::fprintf(stdout, "%s failed: %s\n", running_label_.c_str(), why.c_str());
-    fail_group(running_group_);
+  }
+  if (!st.result.ok() || release_pending_) fail_group(running_group_);
+  if (release_pending_) {
+    release_pending_ = false;
+    queue_.push_front({.kind = Step::Kind::gripper,
+                       .side = running_side_,
+                       .grip = hardware::GripperAction::open,
+                       .label = "gripper open (release)"});
   }
   running_label_.clear();
+  running_holds_ = false;
   return st.result;
 }
 

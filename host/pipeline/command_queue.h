@@ -3,8 +3,9 @@
 // actions, trajectories, and manipulation plans, which are planned only when they start - from
 // the joints the robot measures then, among the obstacles known then - and expand into the
 // commands they consist of. Commands run one at a time; a command that is refused or fails
-// drops the rest of its plan. Every command and how it ended is logged (robot.json's
-// `commands`).
+// drops the rest of its plan. A grasp whose fingers close on nothing, or whose object slips
+// out while it is carried, is dropped too: the arm stops where it is and the gripper opens.
+// Every command and how it ended is logged (robot.json's `commands`).
 #pragma once
 
 #include <deque>
@@ -26,7 +27,7 @@ class CommandQueue {
  public:
   // `workspace`: where the robot stands and the table (the scene's torso pose and table); it
   // places the head camera for planning. Both references must outlive the queue.
-  CommandQueue(hardware::RobotInterface& robot, const sim::Scene& workspace);
+  CommandQueue(hardware::RobotInterface& robot, const sim::Scene& workspace, planning::PlannerOptions planner = {});
 
   // What a plan is made for, decided when it starts.
   struct PlanTarget {
@@ -47,14 +48,18 @@ class CommandQueue {
 
   // Starts queued commands while the robot is idle (plans expand first). `frame`: for the log.
   void drive(int frame);
-  // After the robot moved on: logs a command that ended, and drops the rest of its plan when it
-  // ended badly. Returns that command's result (nullopt: none ended).
+  // After the robot moved on: watches the grip of a grasp, logs a command that ended, and drops
+  // the rest of its plan when it ended badly. Returns that command's result (nullopt: none
+  // ended; a grasp that lost its object ends its command as `stopped`).
   std::optional<hardware::CommandResult> check_finished(int frame);
 
   // Nothing queued and nothing running.
   bool idle() { return queue_.empty() && !robot_.poll().running(); }
   // Why the latest plan failed; empty after one that succeeded.
   const std::optional<std::string>& last_plan_failure() const { return last_plan_failure_; }
+  // How the latest grasp lost its object (the fingers closed on nothing, or it slipped out);
+  // empty while it holds, and after a plan that was not a grasp.
+  const std::optional<std::string>& dropped() const { return dropped_; }
   const std::vector<nlohmann::json>& log() const { return log_; }
 
  private:
@@ -69,19 +74,32 @@ class CommandQueue {
     PlanRequestOptions plan;
     int group = -1;  // the plan this step came from (a failure drops the rest of it)
     std::string label;
+    bool holds_object = false;  // planning::PlanCommand::holds_object
   };
+
+  // With the object held the fingers stay apart by its width; this close to the closed end of
+  // their stroke nothing is between them (every object a grasp is planned for is wider).
+  static constexpr double kEmptyGripM = 0.002;
 
   void record(int frame, const std::string& label, const std::string& result);
   void expand_plan(int frame, const Step& s);
   void fail_group(int group);
+  // The fingers of a grasp that should hold its object are (nearly) closed: stops the arm,
+  // drops the rest of the plan and queues the gripper's release.
+  void watch_grip(int frame, hardware::CommandStatus& status);
 
   hardware::RobotInterface& robot_;
   const sim::Scene& workspace_;
   planning::ManipulationPlanner planner_;
   std::deque<Step> queue_;
   std::optional<std::string> last_plan_failure_;
+  std::optional<std::string> dropped_;
   std::string running_label_;
   int running_group_ = -1;
+  Step::Kind running_kind_ = Step::Kind::head;
+  robot::Side running_side_ = robot::Side::left;
+  bool running_holds_ = false;
+  bool release_pending_ = false;
   int next_group_ = 0;
   std::vector<nlohmann::json> log_;
 };

@@ -140,6 +140,7 @@ void RosSession::look(double head_pan) { impl_->commands.head(head_pan); }
 bool RosSession::idle() const { return impl_->index >= impl_->options.explore_frames && impl_->commands.idle(); }
 
 const std::optional<std::string>& RosSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
+const std::optional<std::string>& RosSession::dropped() const { return impl_->commands.dropped(); }
 
 std::string RosSession::frame_source_note() const {
   return fmt::format("camera wait {:.0f} ms", impl_->wait_ms / std::max(impl_->index, 1));

@@ -68,6 +68,9 @@ class RunSession {
   virtual bool idle() const = 0;
   // Why the latest plan failed; empty after one that succeeded.
   virtual const std::optional<std::string>& last_plan_failure() const = 0;
+  // How the latest grasp lost its object - the fingers closed on nothing, or it slipped out
+  // while carried; the arm then stopped and released. Empty while it holds, and after a poke.
+  virtual const std::optional<std::string>& dropped() const = 0;
   // For the progress line: what producing a frame costs (rendering, or waiting for the camera).
   virtual std::string frame_source_note() const = 0;
 

@@ -91,6 +91,7 @@ class SimSession final : public RunSession {
   void look(double head_pan) override;
   bool idle() const override;
   const std::optional<std::string>& last_plan_failure() const override;
+  const std::optional<std::string>& dropped() const override;
   std::string frame_source_note() const override;
   // JSON text of objects.json / robot.json for the frames stepped so far.
   std::string objects_json() const;

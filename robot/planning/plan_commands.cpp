@@ -30,10 +30,11 @@ std::vector<PlanCommand> plan_commands(const ManipulationPlan& plan) {
                  {}, poke ? "gripper close" : "gripper open"});
   std::vector<TimedWaypoint> chunk;
   std::string label;
+  bool holding = false;
   const auto flush = [&] {
     if (chunk.size() >= 2) {
       out.push_back({PlanCommand::Kind::trajectory, side, GripperAction::close,
-                     chunk_trajectory(chunk, side), label});
+                     chunk_trajectory(chunk, side), label, holding});
     }
     chunk.clear();
     label.clear();
@@ -41,7 +42,8 @@ std::vector<PlanCommand> plan_commands(const ManipulationPlan& plan) {
   for (const PlanSegment& s : plan.segments) {
     if (s.kind == SegmentKind::close_gripper) {
       flush();
-      out.push_back({PlanCommand::Kind::gripper, side, GripperAction::close, {}, "gripper close"});
+      holding = true;
+      out.push_back({PlanCommand::Kind::gripper, side, GripperAction::close, {}, "gripper close", holding});
       continue;
     }
     // A segment's first sample repeats the previous one's last.

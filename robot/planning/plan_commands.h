@@ -20,6 +20,9 @@ struct PlanCommand {
   hardware::GripperAction grip = hardware::GripperAction::close;  // gripper
   hardware::JointTrajectory trajectory;                           // trajectory
   std::string label;  // "gripper close", "transit+poke+retreat", ...
+  // A grasp's close on its object, and every command after it: the fingers should hold the
+  // object from here on (what a backend watches to tell that it was dropped).
+  bool holds_object = false;
 };
 
 std::vector<PlanCommand> plan_commands(const ManipulationPlan& plan);
