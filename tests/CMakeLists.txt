@@ -65,6 +65,8 @@ slamm_test(test_motion_gpu "gpu" host/test_motion_gpu.cpp)
 slamm_test(test_object_model_gpu "gpu" host/test_object_model_gpu.cpp)
 slamm_test(test_object_appearance_gpu "gpu" host/test_object_appearance_gpu.cpp)
 slamm_test(test_candidate_verdicts "unit" host/test_candidate_verdicts.cpp)
+# A grasp that loses its object (CommandQueue over the simulated robot: planner and physics).
+slamm_test(test_grasp_drop "unit" host/test_grasp_drop.cpp)
 slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.
@@ -80,10 +82,17 @@ slamm_test(test_run_interrupt "e2e,slow" e2e/test_run_interrupt.cpp)
 slamm_test(test_run_recorded "e2e,slow" e2e/test_run_recorded.cpp)
 # The whole loop on the second scene (assets/scenes/workbench.json).
 slamm_test(test_run_workbench "e2e,slow" e2e/test_run_workbench.cpp)
-target_compile_definitions(test_run_workbench PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(t test_run_workbench test_run_interrupt)
+  target_compile_definitions(${t} PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
 # The whole-loop runs take 2-6 minutes alone; two of them beside each other on CI's two cores
 # take twice that, close to the presets' 15-minute default.
+# COST: the longest start first, so that the short tests fill the other core around them
+# instead of one whole-loop run being left alone at the end (a clean checkout has no cost data).
 set_tests_properties(test_run_cli test_run_workbench test_run_interrupt test_run_recorded PROPERTIES TIMEOUT 1800)
+set_tests_properties(test_run_cli test_run_workbench PROPERTIES COST 600)
+set_tests_properties(test_run_recorded PROPERTIES COST 400)
+set_tests_properties(test_run_interrupt PROPERTIES COST 150)
 foreach(t test_mesh_export test_fuse_cli test_run_cli test_run_interrupt test_run_workbench)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"
@@ -199,6 +208,6 @@ if(SLAMM_WITH_ROS)
   target_link_libraries(test_run_ros PRIVATE slamm_test_support GTest::gtest_main slamm_warnings)
   add_dependencies(test_run_ros slamm)
   add_test(NAME test_run_ros COMMAND test_run_ros)
-  set_tests_properties(test_run_ros PROPERTIES LABELS "ros;e2e;slow" TIMEOUT 1200 ENVIRONMENT "${SLAMM_TEST_ENV}")
+  set_tests_properties(test_run_ros PROPERTIES LABELS "ros;e2e;slow" TIMEOUT 1200 COST 400 ENVIRONMENT "${SLAMM_TEST_ENV}")
 endif()
 

@@ -1,7 +1,8 @@
 // `slamm run` stopped by Ctrl-C once it has written its first object model: it exits with
 // status 130 and says so on one line, every model it wrote is whole (the glTF validator passes
 // it, no temporary is left beside it), and report.json, which it had not reached, is absent
-// rather than half written. Slow (the run must get through exploration, discovery and a poke).
+// rather than half written. Slow (the run must get through exploration, discovery and a poke),
+// so it runs on the small scene of tests/e2e/scenes/box_and_paper.json, whose box is poked first.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -34,7 +35,8 @@ TEST(RunInterrupt, CtrlCAfterTheFirstModelLeavesOnlyWholeFiles) {
   const fs::path first = out / "objects" / "object_00.glb";
   // The shell starts the run, waits for its first model (at most 20 minutes), sends SIGINT and
   // returns the run's exit status.
-  const std::string script = "'" SLAMM_BINARY "' run --out '" + out.string() + "' --explore-frames 40 >'" +
+  const std::string script = "'" SLAMM_BINARY "' run --scene '" SLAMM_SOURCE_DIR
+                             "/tests/e2e/scenes/box_and_paper.json' --out '" + out.string() + "' --explore-frames 40 >'" +
                              (dir.path() / "out.txt").string() + "' 2>'" + (dir.path() / "err.txt").string() +
                              "' & pid=$!; n=0; while [ ! -e '" + first.string() +
                              "' ] && kill -0 $pid 2>/dev/null && [ $n -lt 2400 ]; do sleep 0.5; n=$((n+1)); done; "
