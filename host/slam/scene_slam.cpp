@@ -1,6 +1,9 @@
 #include "host/slam/scene_slam.h"
 
 #include <chrono>
+#include <stdexcept>
+
+#include "host/core/gpu_image.h"
 
 namespace slamm {
 namespace {
@@ -17,7 +20,8 @@ double sum_ms(const engine::Stream& s, std::string_view prefix) {
 
 SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
                      const Pose& initial)
-    : config_(config),
+    : context_(context),
+      config_(config),
       preprocessor_(context, intrinsics, config.preprocess),
       volume_(context, config.volume),
       integrator_(context, intrinsics),
@@ -25,6 +29,8 @@ SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, con
       tracker_(context, intrinsics, config.icp),
       reference_(context, intrinsics, config.preprocess),
       stream_(context),
+      heal_mask_(context, static_cast<std::uint64_t>(intrinsics.width) * static_cast<std::uint64_t>(intrinsics.height) * 4u,
+                 engine::MemoryIntent::DeviceLocal, "S_0 healing mask"),
       pose_(initial) {
   stream_.begin();
   volume_.clear(stream_);
@@ -99,6 +105,34 @@ FrameReport SceneSlam::view_frame(const Image<std::uint16_t>& depth, const Image
   report.tracked = true;
   report.tracked_pose = report.world_from_camera = pose_;
   ++frames_;
+  report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+FrameReport SceneSlam::heal_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                                  const Pose& world_from_camera, const Image<std::uint32_t>& mask) {
+  if (mask.width != depth.width || mask.height != depth.height) {
+    throw std::invalid_argument("heal_frame: the mask's size differs from the frame's");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  FrameReport report;
+  preprocessor_.upload(depth, rgba);
+  upload_image(context_, heal_mask_, mask);
+  stream_.begin();
+  preprocessor_.record(stream_);  // fusion needs the normals too
+  integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal, preprocessor_.rgba(),
+                     &heal_mask_, world_from_camera, config_.range, MaskUse::heal);
+  reference_.record(stream_, raycaster_, volume_, world_from_camera, config_.range);
+  stream_.submit_and_wait();
+  report.integrate_ms = sum_ms(stream_, "integrate");
+  report.raycast_ms = sum_ms(stream_, "raycast");
+  report.preprocess_ms = sum_ms(stream_, "") - report.integrate_ms - report.raycast_ms;
+  pose_ = world_from_camera;
+  cast_pose_ = world_from_camera;
+  report.tracked = true;
+  report.tracked_pose = report.world_from_camera = pose_;
+  ++frames_;
+  ++fused_;
   report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

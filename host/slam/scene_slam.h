@@ -71,6 +71,15 @@ class SceneSlam {
   FrameReport view_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                          const Pose& world_from_camera);
 
+  // Heals S_0 where the scene changed, once a manipulation is over and everything is at rest:
+  // the frame, at a pose known from elsewhere, is fused under `mask` - 0 skips a pixel (the
+  // robot's), 1 fuses it as usual, 2 marks a pixel where motion verification saw the scene
+  // differ from S_0: its voxels forget what they held and take this frame's measurement
+  // (MaskUse::heal), so the surface an object left is gone and its new place is in S_0.
+  // Then S_0 is ray cast at the pose (virtual_view()).
+  FrameReport heal_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
+                         const Pose& world_from_camera, const Image<std::uint32_t>& mask);
+
   const Pose& pose() const noexcept { return pose_; }
   const TsdfVolume& volume() const noexcept { return volume_; }
   // The model ray cast at the current pose, full resolution (the virtual image).
@@ -80,6 +89,7 @@ class SceneSlam {
   const Preprocessor& live() const noexcept { return preprocessor_; }
 
  private:
+  engine::Context& context_;
   SceneSlamConfig config_;
   Preprocessor preprocessor_;
   TsdfVolume volume_;
@@ -88,6 +98,7 @@ class SceneSlam {
   IcpTracker tracker_;
   ReferencePyramid reference_;
   engine::Stream stream_;
+  engine::Buffer heal_mask_;
   Pose pose_;
   std::size_t frames_ = 0;
   std::size_t fused_ = 0;

@@ -35,9 +35,9 @@ void TsdfIntegrator::set_window(const Intrinsics& window) {
 
 void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const engine::Buffer& depth,
                             const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask,
-                            const Pose& world_from_camera, ViewRange range) const {
+                            const Pose& world_from_camera, ViewRange range, MaskUse use) const {
   auto push = make_view_push(volume, intrinsics_, world_from_camera, range);
-  push.flags = mask ? 1u : 0u;
+  push.flags = mask ? (use == MaskUse::heal ? 3u : 1u) : 0u;
   const auto& list = volume.brick_list();
   s.time("integrate_cull", [&] {
     const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);

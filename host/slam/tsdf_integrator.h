@@ -16,6 +16,10 @@
 
 namespace slamm {
 
+// What a fusion mask means: `contribute`, non-zero pixels fuse; `heal` (S_0 after something
+// moved), 1 fuses and 2 marks a changed pixel whose voxels forget what they held first.
+enum class MaskUse { contribute, heal };
+
 class TsdfIntegrator {
  public:
   // Sized for images of the given intrinsics.
@@ -27,7 +31,7 @@ class TsdfIntegrator {
   // Records fusion into `volume` (timing scopes "integrate_cull" and "integrate").
   void record(engine::Stream& stream, const TsdfVolume& volume, const engine::Buffer& depth,
               const engine::Buffer& normal, const engine::Buffer& rgba, const engine::Buffer* mask, const Pose& world_from_camera,
-              ViewRange range = {}) const;
+              ViewRange range = {}, MaskUse use = MaskUse::contribute) const;
 
  private:
   Intrinsics capacity_;

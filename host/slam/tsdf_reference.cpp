@@ -55,7 +55,9 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>
         const int py = static_cast<int>(std::floor(v + 0.5f));
         if (px < 0 || py < 0 || px >= depth.width || py >= depth.height) continue;
         if (depth.at(px, py) <= 0.0f) continue;
-        if (mask && mask->at(px, py) == 0) continue;
+        const std::uint32_t m = mask ? mask->at(px, py) : 1u;
+        if (m == 0) continue;
+        const bool forget = settings.heal && m == 2;
         const float d = depth_at(depth, u, v, depth.at(px, py), mu);
         const glm::vec4 nv = normal.at(px, py);
         const float along_normal =
@@ -65,14 +67,14 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>
         const float sdf = (d - pc.z()) * along_normal;
         if (sdf < -mu) continue;
         const std::size_t i = grid.index(x, y, z);
-        const float w = grid.weight[i];
+        const float w = forget ? 0.0f : grid.weight[i];
         const float f_old = w > 0 ? grid.tsdf[i] : 0.0f;
         const float f = std::min(1.0f, sdf / mu);
         grid.tsdf[i] = as_half((f_old * w + f) / (w + 1.0f));
         grid.weight[i] = as_half(std::min(w + 1.0f, settings.max_weight));
         if (std::abs(sdf) < mu) {
           const glm::vec4 old = glm::unpackUnorm4x8(grid.rgba[i]);
-          const float cw = std::round(old.w * 255.0f);
+          const float cw = forget ? 0.0f : std::round(old.w * 255.0f);
           // As integrate.comp: the colour of the surface point nearest the voxel.
           int cx = px, cy = py;
           if (nv.w > 0.0f) {

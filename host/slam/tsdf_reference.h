@@ -15,6 +15,8 @@ namespace slamm::reference {
 
 struct FusionSettings {
   float max_weight = 100.0f;
+  // Healing (integrate.comp, flags bit 1): where the mask is 2, voxels forget what they held.
+  bool heal = false;
 };
 
 // F over every voxel (no culling: the reference shows what culling must not change).

@@ -13,6 +13,10 @@
 // constraint it gives. If sdf >= -mu: f = min(1, sdf/mu),
 // F' = (F W + f) / (W + 1), W' = min(W + 1, W_max); colour is averaged only where |sdf| < mu,
 // with its own weight. With flags bit 0 set, only pixels whose mask is non-zero contribute.
+// With bit 1 too (healing S_0 after something moved), a mask value of 2 marks a pixel where the
+// scene changed: the voxels it updates forget what they held (W = 0, colour weight 0) and take
+// this frame's measurement, so the surface an object left is gone in one frame rather than
+// after W_max frames of averaging against it.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_voxel.glsl"
@@ -53,7 +57,9 @@ uvec2 fused(ivec3 c, uvec2 voxel) {
   if (px < 0 || py < 0 || px >= int(p.image_size.x) || py >= int(p.image_size.y)) return voxel;
   const uint pixel = uint(py) * p.image_size.x + uint(px);
   if (depth[pixel] <= 0.0) return voxel;
-  if ((p.flags & 1u) != 0u && mask[pixel] == 0u) return voxel;
+  const uint m = (p.flags & 1u) != 0u ? mask[pixel] : 1u;
+  if (m == 0u) return voxel;
+  const bool forget = (p.flags & 2u) != 0u && m == 2u;
   const float d = depth_at(uv, depth[pixel]);
   const vec4 n = normal[pixel];
   const float along_normal = n.w > 0.0 ? max(abs(dot(n.xyz, pc / pc.z)), SLAMM_MIN_SDF_COS) : 1.0;
@@ -62,7 +68,7 @@ uvec2 fused(ivec3 c, uvec2 voxel) {
 
   const vec2 fw = unpackHalf2x16(voxel.x);
   const float f = min(1.0, sdf / p.truncation);
-  const float w = fw.y;
+  const float w = forget ? 0.0 : fw.y;
   voxel.x = packHalf2x16(vec2((fw.x * w + f) / (w + 1.0), min(w + 1.0, p.max_weight)));
   if (abs(sdf) < p.truncation) {
     // Colour of the surface point nearest the voxel (p_c - sdf n), not of the pixel the voxel
@@ -79,7 +85,7 @@ uvec2 fused(ivec3 c, uvec2 voxel) {
       }
     }
     const vec4 old = unpackUnorm4x8(voxel.y);
-    const float cw = round(old.w * 255.0);
+    const float cw = forget ? 0.0 : round(old.w * 255.0);
     const vec3 colour = (old.rgb * cw + unpackUnorm4x8(rgba[colour_pixel]).rgb) / (cw + 1.0);
     voxel.y = packUnorm4x8(vec4(colour, min(cw + 1.0, 255.0) / 255.0));
   }

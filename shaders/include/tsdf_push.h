@@ -21,7 +21,7 @@ struct TsdfViewPush {
   float near_plane;            // metres: readings and rays start here
   float far_plane;             // metres
   uint reserved;               // keeps the struct a multiple of 16 bytes
-  uint flags;                  // bit 0: a mask image restricts the pixels (fusion)
+  uint flags;                  // fusion: bit 0, a mask image restricts the pixels; bit 1, heal (integrate.comp)
 };
 SLAMM_CHECK_OFFSET(TsdfViewPush, camera_from_volume, 0);
 SLAMM_CHECK_OFFSET(TsdfViewPush, intrinsics, 48);

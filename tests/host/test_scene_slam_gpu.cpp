@@ -1,6 +1,6 @@
 // SceneSlam's modes for the whole loop: with Fusion::off a frame is tracked and S_0 stays as it
 // was; view_frame ray casts S_0 at a given pose without E or F, and casts again only when the
-// pose changes.
+// pose changes; heal_frame makes S_0 take what changed in one frame and leaves the robot out.
 #include <gtest/gtest.h>
 
 #include "host/io/rgbd_dataset.h"
@@ -85,6 +85,72 @@ TEST_F(SceneSlamGpu, ViewFrameCastsAtTheGivenPoseOnlyWhenItChanges) {
   const FrameReport moved = slam.view_frame(f.depth, f.rgba, sequence.world_from_camera[4]);
   EXPECT_GT(moved.raycast_ms, 0.0);
   EXPECT_TRUE(same_grid(before, slam.volume().download(context())));
+}
+
+// S_0 after an object left its place: five frames fused, then one frame in which a block of the
+// image sees 25 cm further (the surface behind where the object stood), and another block 25 cm
+// nearer (the robot's arm, masked out). Healed (changed pixels marked 2), the ray cast shows the
+// far surface where the object was; fused the usual way (marked 1) one frame cannot outweigh
+// five and the ghost stays. The arm's block is not fused either way.
+TEST_F(SceneSlamGpu, HealFrameTakesWhatChangedInOneFrameAndLeavesTheMaskedRobotOut) {
+  const auto live = dataset->load(5);
+  const int w = live.depth.width, h = live.depth.height;
+  const auto in_left = [&](int x, int y) { return x >= w / 8 && x < 3 * w / 8 && y >= h / 4 && y < 3 * h / 4; };
+  const auto in_right = [&](int x, int y) { return x >= 5 * w / 8 && x < 7 * w / 8 && y >= h / 4 && y < 3 * h / 4; };
+  Image<std::uint16_t> changed = live.depth;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      std::uint16_t& d = changed.at(x, y);
+      if (d == 0) continue;
+      if (in_left(x, y)) d = static_cast<std::uint16_t>(d + 250);
+      if (in_right(x, y)) d = static_cast<std::uint16_t>(d - 250);
+    }
+  }
+  struct Share {
+    double left_new = 0, right_old = 0, elsewhere_same = 0;
+  };
+  const auto heal_with = [&](std::uint32_t changed_mark) {
+    SceneSlam slam = make_slam();
+    for (std::size_t i = 0; i < 5; ++i) {
+      const auto f = dataset->load(i);
+      slam.process_frame(f.depth, f.rgba, &sequence.world_from_camera[i]);
+    }
+    Image<std::uint32_t> mask(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) mask.at(x, y) = in_left(x, y) ? changed_mark : in_right(x, y) ? 0u : 1u;
+    }
+    const FrameReport r = slam.heal_frame(changed, live.rgba, sequence.world_from_camera[5], mask);
+    EXPECT_GT(r.integrate_ms, 0.0);
+    const auto cast = read_back(context(), slam.virtual_view()).depth;
+    std::size_t left = 0, right = 0, rest = 0;
+    Share share;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const double c = cast.at(x, y), before = live.depth.at(x, y) * 1e-3, now = changed.at(x, y) * 1e-3;
+        if (c <= 0 || before <= 0) continue;
+        constexpr double kClose = 0.015;  // 1.5 voxels of the 128^3 volume
+        if (in_left(x, y)) ++left, share.left_new += std::abs(c - now) < kClose;
+        else if (in_right(x, y)) ++right, share.right_old += std::abs(c - before) < kClose;
+        else ++rest, share.elsewhere_same += std::abs(c - before) < kClose;
+      }
+    }
+    EXPECT_GT(left, 100u);
+    EXPECT_GT(right, 100u);
+    share.left_new /= static_cast<double>(std::max<std::size_t>(left, 1));
+    share.right_old /= static_cast<double>(std::max<std::size_t>(right, 1));
+    share.elsewhere_same /= static_cast<double>(std::max<std::size_t>(rest, 1));
+    std::printf("[ heal     ] changed pixels marked %u: %.3f of them show the far surface; %.3f of the robot's show "
+                "the old one; %.3f elsewhere unchanged\n",
+                changed_mark, share.left_new, share.right_old, share.elsewhere_same);
+    return share;
+  };
+  const Share healed = heal_with(2u);
+  EXPECT_GT(healed.left_new, 0.95);
+  EXPECT_GT(healed.right_old, 0.95);
+  EXPECT_GT(healed.elsewhere_same, 0.95);
+  const Share fused = heal_with(1u);
+  EXPECT_LT(fused.left_new, 0.2) << "one ordinary frame against five should leave the ghost";
+  EXPECT_GT(fused.right_old, 0.95);
 }
 
 }  // namespace

@@ -78,7 +78,8 @@ class TsdfFusionGpu : public test::GpuTest {
   // reference the whole frame: both with depth only well inside the window (as an object's
   // window has a margin around the object), since a voxel takes its colour from the pixel of
   // the nearest surface point, which may lie a truncation band beside its own pixel.
-  void check(int n, const Image<std::uint32_t>* mask, const PixelWindow* window = nullptr) {
+  void check(int n, const Image<std::uint32_t>* mask, const PixelWindow* window = nullptr,
+             MaskUse use = MaskUse::contribute) {
     if (window) integrator.set_window(in_window(kK, *window));
     // A 1.2 m volume about 1.3 m in front of the camera, randomly turned, partly outside the view.
     const Pose world_from_camera = random_pose(rng, 0.3, 0.05);
@@ -105,14 +106,14 @@ class TsdfFusionGpu : public test::GpuTest {
           }
         }
       }
-      reference::integrate(cpu, depth, normals, rgba, mask, kK, pose);
+      reference::integrate(cpu, depth, normals, rgba, mask, kK, pose, {.heal = use == MaskUse::heal});
       const PixelWindow all = window ? *window : full_window(kK);
       const auto d = device_from(crop(depth, all), "depth");
       const auto nb = device_from(crop(normals, all), "normals");
       const auto c = device_from(crop(rgba, all), "rgba");
       engine::Stream s(context());
       s.begin();
-      integrator.record(s, volume, d, nb, c, mask_buffer ? &*mask_buffer : nullptr, pose);
+      integrator.record(s, volume, d, nb, c, mask_buffer ? &*mask_buffer : nullptr, pose, {}, use);
       s.submit_and_wait();
       EXPECT_LT(volume.kept_bricks(context()), volume.bricks()) << "culling kept every brick";
       EXPECT_GT(volume.kept_bricks(context()), 0u);
@@ -148,6 +149,19 @@ TEST_F(TsdfFusionGpu, MaskRestrictsThePixelsThatContribute) {
     for (int x = 0; x < kW; ++x) mask.at(x, y) = (x > kW / 3 && x < 2 * kW / 3 && y > kH / 4) ? 1u : 0u;
   }
   check(48, &mask);
+}
+
+// Healing S_0: 0 skips a pixel, 1 fuses it, 2 makes its voxels forget what they held first;
+// random blocks of each over the random volume (whose voxels hold random weights and colours).
+TEST_F(TsdfFusionGpu, AHealingMaskMakesTheVoxelsOfChangedPixelsForgetWhatTheyHeld) {
+  Image<std::uint32_t> mask(kW, kH);
+  constexpr int kCols = (kW + 15) / 16, kRows = (kH + 15) / 16;
+  std::vector<std::uint32_t> blocks(static_cast<std::size_t>(kCols * kRows));
+  for (auto& b : blocks) b = static_cast<std::uint32_t>(rng() % 3);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) mask.at(x, y) = blocks[static_cast<std::size_t>((y / 16) * kCols + x / 16)];
+  }
+  check(48, &mask, nullptr, MaskUse::heal);
 }
 
 TEST_F(TsdfFusionGpu, AWindowOfTheImageFusesLikeTheWholeFrameWithNothingOutside) {
