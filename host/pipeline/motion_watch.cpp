@@ -43,6 +43,20 @@ MotionSegmentation MotionWatch::detect(const SceneSlam& slam, const engine::Buff
   return motion_regions(detector_.read_back(), detector_.params());
 }
 
+Image<std::uint32_t> healing_mask(const cv::Mat1b& motion, const Image<std::uint32_t>& robot_mask, int margin_px) {
+  if (motion.cols != robot_mask.width || motion.rows != robot_mask.height) {
+    throw std::invalid_argument("healing_mask: the motion mask's size differs from the robot mask's");
+  }
+  cv::Mat1b grown;
+  const int side = 2 * margin_px + 1;
+  cv::dilate(motion, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, {side, side}));
+  Image<std::uint32_t> mask(motion.cols, motion.rows);
+  for (int y = 0; y < motion.rows; ++y) {
+    for (int x = 0; x < motion.cols; ++x) mask.at(x, y) = grown(y, x) != 0 && robot_mask.at(x, y) == 0 ? 2u : 0u;
+  }
+  return mask;
+}
+
 cv::Mat1b FreshMotion::operator()(const cv::Mat1b& motion) {
   if (outside_baseline_.empty()) {
     cv::Mat1b baseline;

@@ -44,6 +44,12 @@ class MotionWatch {
   MotionSegmentation detect(const SceneSlam& slam, const engine::Buffer* exclude);
 };
 
+// SceneSlam::heal_frame's mask once a manipulation is over: 2 (forget and take this frame)
+// where Gamma sees the scene differ from S_0, dilated by `margin_px` so that the moved surfaces'
+// rims go too, and 0 elsewhere - what did not change is not fused again (the head's pose from
+// its joint is close to SLAM's, not equal), nor the robot (its pixels never count as motion).
+Image<std::uint32_t> healing_mask(const cv::Mat1b& motion, const Image<std::uint32_t>& robot_mask, int margin_px = 5);
+
 // The motion that is new since a watch began, as evidence: what Gamma already finds in the
 // watch's first frame (noise, what S_0 missed, what an earlier manipulation moved), dilated by
 // 3 px, never counts. One per watch; the first call sets the baseline.

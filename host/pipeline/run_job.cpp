@@ -26,9 +26,11 @@
 #include "host/io/gltf_writer.h"
 #include "host/io/image_io.h"
 #include "host/io/ply_writer.h"
+#include "host/io/preview_images.h"
 #include "host/io/trajectory_io.h"
 #include "host/mesh/marching_cubes.h"
 #include "host/mesh/mesh_components.h"
+#include "host/slam/raycaster.h"
 #include "host/pipeline/candidate_box.h"
 #include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
@@ -263,6 +265,7 @@ void run_loop(const RunOptions& o) {
   // (S_0 is not updated while things move) is in the window's first frame already.
   std::vector<std::string> outcome(candidates.size());
   std::vector<double> watch_ms, gamma_ms, learn_ms;
+  std::vector<int> healed_px;  // Gamma's motion pixels that each heal of S_0 took in
   nlohmann::json learned = nlohmann::json::array();
   std::vector<std::optional<RunFigure>> strongest(candidates.size());
   int frame = o.explore_frames;
@@ -274,8 +277,15 @@ void run_loop(const RunOptions& o) {
     ++frame;
     idle = session.idle() ? idle + 1 : 0;
   }
+  // S_0's Phong-shaded ray cast at the pose of the last frame watched: before the first poke and
+  // after the last, it shows what the pokes moved and that S_0 healed.
+  const auto write_scene_figure = [&](const std::string& name) {
+    io::write_image_atomic(o.out / "figures" / name, io::intensity_preview(read_back(context, slam->virtual_view()).gray));
+  };
   // Watches one manipulation of candidate i until the scene settles: S_0's view, Gamma, the
-  // candidate's motion evidence (when `verify`) and its learner on every frame.
+  // candidate's motion evidence (when `verify`) and its learner on every frame. After a poke
+  // (`verify`) one more frame, at rest, heals S_0 where it changed: the next watch then starts
+  // from the scene as it is, and scene.glb shows the objects where they ended.
   struct Watched {
     std::vector<sim::Pose> truth_poses;  // the objects' true poses at the last frame (evaluation)
     cv::Mat3b last_live;                 // the live image once the robot was idle
@@ -295,11 +305,13 @@ void run_loop(const RunOptions& o) {
         const Pose pose = ex.slam_from_head * f.T_world_camera;
         slam->view_frame(f.depth_mm, f.rgba, pose);
         const MotionSegmentation motion = watch.observe(*slam, *r.joints);
+        if (watch_ms.empty()) write_scene_figure("scene_before_pokes.png");
         gamma_ms.push_back(watch.gpu_ms());
         if (r.object_poses) w.truth_poses = *r.object_poses;
         const cv::Mat1b fresh = fresh_motion(motion.mask);
         if (verify) verdicts.observe(frame, fresh, pose, i);
-        if (learner) {
+        // Once a grasp lost its object, what the camera sees of it falling is not its shape.
+        if (learner && !session.dropped()) {
           const auto l0 = Clock::now();
           learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh);
           learn_ms.push_back(ms_since(l0));
@@ -321,6 +333,19 @@ void run_loop(const RunOptions& o) {
       ++frame;
       ++w.frames;
       idle_frames = session.idle() ? idle_frames + 1 : 0;
+    }
+    if (verify) {
+      stop_if_interrupted(fmt::format("while healing the scene model after {}", estimates[i].name));
+      session.step([&](const SimRecord& r) {
+        const SimFrame& f = *r.frame;
+        const Pose pose = ex.slam_from_head * f.T_world_camera;
+        slam->view_frame(f.depth_mm, f.rgba, pose);
+        const MotionSegmentation motion = watch.observe(*slam, *r.joints);
+        slam->heal_frame(f.depth_mm, f.rgba, pose, healing_mask(motion.mask, watch.robot_mask()));
+        healed_px.push_back(cv::countNonZero(motion.mask));
+        ex.trajectory.push_back({r.time, pose});
+      });
+      ++frame;
     }
     return w;
   };
@@ -389,6 +414,8 @@ void run_loop(const RunOptions& o) {
     }
   }
 
+  if (!watch_ms.empty()) write_scene_figure("scene_after_pokes.png");
+
   // Grasp (paper section III-B): the first verified object, narrowest first, that the gripper
   // can take is lifted and turned in front of the head camera, and its model goes on learning
   // from every side. Last, because the arm then holds it up in front of the camera.
@@ -398,16 +425,30 @@ void run_loop(const RunOptions& o) {
   if (lost) kept.clear();
   for (LearnedObject& l : kept) {
     const std::size_t i = l.candidate;
-    session.manipulate(estimates[i], others_than(i), RunSession::Manipulation::grasp);
+    // Planned where the object is now: its poke moved it, and its model tracked by how much (the
+    // model's frame is S_0's world at discovery, where the estimate was made). A model that lost
+    // its object does not know: then where discovery saw it.
+    planning::ObjectEstimate now = estimates[i];
+    if (l.learner->tracking()) now.T_world_object = l.learner->model().world_from_object() * now.T_world_object;
+    session.manipulate(now, others_than(i), RunSession::Manipulation::grasp);
     const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {
       progress.note(fmt::format("grasp {}: {}", estimates[i].name, *session.last_plan_failure()));
       continue;
     }
+    // A dropped object is handled, not fatal: the arm stopped and let go, the model the poke
+    // taught stays as written, and no other grasp follows (where the object fell, among what
+    // the other grasps were planned around, is not known).
+    if (session.dropped()) {
+      progress.note(fmt::format("grasp {}: dropped: {}; its model stays the poke's", estimates[i].name, *session.dropped()));
+      learned[l.report]["grasp"] = {{"result", "dropped"}, {"detail", *session.dropped()}, {"frames", w.frames}};
+      break;
+    }
     progress.note(fmt::format("grasp {}: turned in front of the camera for {} frames", estimates[i].name, w.frames));
     const nlohmann::json& before = learned[l.report];
     learned[l.report] = learn_report(o.out, before["id"].get<int>(), candidates[i], before["name_gt"], l.learner.get(),
                                      "", w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "grasp");
+    learned[l.report]["grasp"] = {{"result", "held"}, {"frames", w.frames}};
     break;
   }
 
@@ -467,6 +508,7 @@ void run_loop(const RunOptions& o) {
                          {"tracking_failures", ex.tracking_failures},
                          {"candidates", candidates.size()},
                          {"verified", verified},
+                         {"healed_pixels", healed_px},
                          {"seconds", {{"explore", explore_s}, {"discover", discover_s}}},
                          {"ms", {{"explore_frame", summary_json(ex.frame_ms)},
                                  {"watch_frame", summary_json(watch_ms)},
