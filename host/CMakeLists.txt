@@ -36,6 +36,7 @@ add_library(slamm_host STATIC
   pipeline/discovery_input.cpp
   pipeline/discovery_report.cpp
   pipeline/fuse_job.cpp
+  pipeline/model_box.cpp
   pipeline/model_error.cpp
   pipeline/motion_watch.cpp
   pipeline/object_export.cpp

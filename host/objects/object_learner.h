@@ -71,8 +71,6 @@ class ObjectLearner {
 
   const ObjectModel& model() const noexcept { return model_; }
   int frames_tracked() const noexcept { return frames_tracked_; }
-  // Tracked on the last frame it observed, so model().world_from_object() says where it is.
-  bool tracking() const noexcept { return frames_tracked_ > 0 && lost_streak_ == 0; }
   int reacquisitions() const noexcept { return reacquisitions_; }
   int frames_lost() const noexcept { return frames_lost_; }
   const cv::Mat1b& last_mask() const noexcept { return last_mask_; }  // 255 = the object's pixels

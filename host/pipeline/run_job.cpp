@@ -32,6 +32,7 @@
 #include "host/mesh/mesh_components.h"
 #include "host/slam/raycaster.h"
 #include "host/pipeline/candidate_box.h"
+#include "host/pipeline/model_box.h"
 #include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
 #include "host/pipeline/model_error.h"
@@ -108,14 +109,7 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
   }
   const objects::ObjectModel& model = learner->model();
   // Extents along the model volume's axes (the discovered box's).
-  const Pose volume_from_object = model.volume().config().world_from_volume.inverse();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
-  for (const auto& v : mesh.positions) {
-    const Eigen::Vector3d p = volume_from_object * Eigen::Vector3d(v.x, v.y, v.z);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Eigen::Vector3d extents = hi - lo;
+  const Eigen::Vector3d extents = model_box(model, mesh).extents;
   const ObjectFiles files = export_object(out, id, name_gt, *learner, mesh, live);
   j["learned"] = true;
   j["frames_tracked"] = learner->frames_tracked();
@@ -425,11 +419,24 @@ void run_loop(const RunOptions& o) {
   if (lost) kept.clear();
   for (LearnedObject& l : kept) {
     const std::size_t i = l.candidate;
-    // Planned where the object is now: its poke moved it, and its model tracked by how much (the
-    // model's frame is S_0's world at discovery, where the estimate was made). A model that lost
-    // its object does not know: then where discovery saw it.
+    // Planned on what the model learned, where it was last tracked: its poke moved the object,
+    // and the model saw more of it than discovery (whose box centres on the visible face: the
+    // default scene's figure 1.4 cm short and 4.2 cm wide for 4.9, and its fingers slipped off
+    // it). Its last tracked pose even when the last frames lost it (the figure, too few pixels
+    // once the arm passes in front): a grasp that then finds nothing is handled (dropped()).
+    // A model that never tracked knows no more than discovery: then discovery's estimate.
     planning::ObjectEstimate now = estimates[i];
-    if (l.learner->tracking()) now.T_world_object = l.learner->model().world_from_object() * now.T_world_object;
+    std::string on = "discovery's box (its model never tracked it)";
+    if (l.learner->frames_tracked() > 0) {
+      if (const Mesh mesh = l.learner->model().mesh(); !mesh.empty()) {
+        now = model_estimate(model_box(l.learner->model(), mesh), estimates[i].name);
+        on = "its model's box";
+      }
+    }
+    progress.note(fmt::format("grasp {}: planned on {}: centre ({:.3f}, {:.3f}, {:.3f}), extents {:.3f} x {:.3f} x {:.3f} m",
+                              estimates[i].name, on, now.T_world_object.translation().x(),
+                              now.T_world_object.translation().y(), now.T_world_object.translation().z(), now.extents.x(),
+                              now.extents.y(), now.extents.z()));
     session.manipulate(now, others_than(i), RunSession::Manipulation::grasp);
     const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {

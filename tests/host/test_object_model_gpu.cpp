@@ -14,6 +14,7 @@
 
 #include "host/objects/object_learner.h"
 #include "host/objects/object_pixels.h"
+#include "host/pipeline/model_box.h"
 #include "robot/sim/shape_sdf.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/random.h"
@@ -206,6 +207,16 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
     sum += std::abs(sim::signed_distance(box_object(), truth, p));
   }
   EXPECT_LT(1000 * sum / static_cast<double>(mesh.vertex_count()), 1.5) << "mean surface error, mm";
+
+  // The model's box, what a grasp after the push is planned on: where the box went, and its
+  // size - not discovery's (1 cm off, 2 cm too large).
+  const ModelBox box = model_box(learner.model(), mesh);
+  const Eigen::Vector3d off = truth.inverse() * box.world_from_box.translation();
+  const Eigen::Vector3d size_error = box.extents - kBoxSize;
+  std::printf("[ measure  ] model box: centre %.1f, %.1f, %.1f mm off; extents off by %.1f, %.1f, %.1f mm\n", off.x() * 1e3,
+              off.y() * 1e3, off.z() * 1e3, size_error.x() * 1e3, size_error.y() * 1e3, size_error.z() * 1e3);
+  EXPECT_LT(off.head<2>().norm(), 0.004);
+  EXPECT_LT(size_error.head<2>().cwiseAbs().maxCoeff(), 0.006);
 }
 
 // The hand hides the box while it pushes it 6-8 cm away (frames that are all robot); when the
