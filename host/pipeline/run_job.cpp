@@ -30,11 +30,10 @@
 #include "host/io/trajectory_io.h"
 #include "host/mesh/marching_cubes.h"
 #include "host/mesh/mesh_components.h"
-#include "host/slam/raycaster.h"
 #include "host/pipeline/candidate_box.h"
-#include "host/pipeline/model_box.h"
 #include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
+#include "host/pipeline/model_box.h"
 #include "host/pipeline/model_error.h"
 #include "host/pipeline/motion_watch.h"
 #include "host/pipeline/object_export.h"
@@ -44,6 +43,7 @@
 #include "host/pipeline/run_session.h"
 #include "host/pipeline/sim_job.h"
 #include "host/sim/render_world.h"
+#include "host/slam/raycaster.h"
 #include "host/slam/scene_slam.h"
 #include "host/slam/volume_fit.h"
 #include "host/verify/candidate_verdicts.h"
@@ -420,11 +420,11 @@ void run_loop(const RunOptions& o) {
   for (LearnedObject& l : kept) {
     const std::size_t i = l.candidate;
     // Planned on what the model learned, where it was last tracked: its poke moved the object,
-    // and the model saw more of it than discovery (whose box centres on the visible face: the
-    // default scene's figure 1.4 cm short and 4.2 cm wide for 4.9, and its fingers slipped off
-    // it). Its last tracked pose even when the last frames lost it (the figure, too few pixels
-    // once the arm passes in front): a grasp that then finds nothing is handled (dropped()).
-    // A model that never tracked knows no more than discovery: then discovery's estimate.
+    // and the model saw more of it than discovery, whose box centres on the visible face (the
+    // default scene's figure: 1.4 cm short, 4.2 cm wide for 4.9). The last tracked pose even
+    // when the last frames lost it (the figure: too few pixels once the arm passes in front); a
+    // grasp that then finds nothing is handled (dropped()). A model that never tracked knows no
+    // more than discovery: then discovery's estimate.
     planning::ObjectEstimate now = estimates[i];
     std::string on = "discovery's box (its model never tracked it)";
     if (l.learner->frames_tracked() > 0) {
