@@ -58,7 +58,7 @@ void run_fuse(const FuseOptions& o) {
       throw InputError(o.dataset, fmt::format("--ground-truth-poses, but frame {} has no pose", frame.id));
     }
     const FrameReport r =
-        slam.process_frame(frame.depth, frame.rgba, o.ground_truth_poses ? &*frame.ground_truth : nullptr);
+        slam.process_frame(frame.depth, frame.rgba, {.known_pose = o.ground_truth_poses ? &*frame.ground_truth : nullptr});
     if (frame.ground_truth && i > 0 && truth.back()) {
       const Pose gt_step = truth.back()->inverse() * *frame.ground_truth;
       const Pose est_step = trajectory.back().pose.inverse() * r.world_from_camera;

@@ -118,7 +118,7 @@ void run_recorded(const RecordedRunOptions& o) {
     stop_if_interrupted(fmt::format("while watching (frame {})", i));
     const auto t0 = Clock::now();
     const io::RgbdFrame f = dataset->load(static_cast<std::size_t>(i));
-    const FrameReport r = slam.process_frame(f.depth, f.rgba, nullptr, Fusion::off);
+    const FrameReport r = slam.process_frame(f.depth, f.rgba, {.fusion = Fusion::off});
     if (!r.tracked) ++tracking_failures;
     trajectory.push_back({f.timestamp, r.world_from_camera});
     const MotionSegmentation motion = watch.observe(slam);

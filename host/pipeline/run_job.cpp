@@ -166,6 +166,9 @@ struct Exploration {
   std::vector<double> frame_ms;
   int tracking_failures = 0;
   Pose slam_from_head = Pose::Identity();  // SLAM's last pose times the head kinematics' inverse
+  // How far SLAM's camera is from the head's kinematics, per frame (both start at frame 0's):
+  // in simulation the kinematics are exact, so this is SLAM's drift.
+  std::vector<double> head_gap_m, head_gap_deg;
 };
 
 }  // namespace
@@ -208,11 +211,17 @@ void run_loop(const RunOptions& o) {
                                    {.resolution = o.resolution, .max_depth = kSceneDepth});
         slam.emplace(context, k, config, f.T_world_camera);
       }
-      const FrameReport report = slam->process_frame(f.depth_mm, f.rgba);
+      // E starts where the head's motion since the last frame takes SLAM's last pose.
+      FrameHints hints;
+      if (i > 0) hints.guess = ex.slam_from_head * f.T_world_camera;
+      const FrameReport report = slam->process_frame(f.depth_mm, f.rgba, hints);
       if (i > 0 && !report.tracked) ++ex.tracking_failures;
       ex.trajectory.push_back({r.time, report.world_from_camera});
       ex.frame_ms.push_back(report.frame_ms);
       ex.slam_from_head = report.world_from_camera * f.T_world_camera.inverse();
+      const Pose gap = f.T_world_camera.inverse() * report.world_from_camera;
+      ex.head_gap_m.push_back(gap.translation().norm());
+      ex.head_gap_deg.push_back(rotation_degrees(gap));
       progress.update(fmt::format("[explore] frame {}/{}  {:.0f} ms  {}", i + 1, o.explore_frames, report.frame_ms,
                                   tracking_label(report, i == 0)));
       if (i % stride == 0 && static_cast<int>(ex.video.frames.size()) < o.discovery_frames) {
@@ -516,6 +525,7 @@ void run_loop(const RunOptions& o) {
                          {"candidates", candidates.size()},
                          {"verified", verified},
                          {"healed_pixels", healed_px},
+                         {"explore_slam_vs_head", {{"m", summary_json(ex.head_gap_m)}, {"deg", summary_json(ex.head_gap_deg)}}},
                          {"seconds", {{"explore", explore_s}, {"discover", discover_s}}},
                          {"ms", {{"explore_frame", summary_json(ex.frame_ms)},
                                  {"watch_frame", summary_json(watch_ms)},

@@ -38,7 +38,7 @@ SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, con
 }
 
 FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                                     const Pose* known_pose, Fusion fusion) {
+                                     const FrameHints& hints) {
   const auto start = std::chrono::steady_clock::now();
   FrameReport report;
   report.tracked_pose = pose_;  // what E starts from; it stays when there is no model yet
@@ -51,7 +51,8 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
 
   // E: against the model as seen from the last pose. The first frame has no model yet.
   if (fused_ > 0) {
-    const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), pose_, pose_);
+    const TrackResult r =
+        tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), pose_, hints.guess.value_or(pose_));
     report.track_ms = r.gpu_ms;
     report.tracked = r.ok;
     report.failure = r.failure;
@@ -60,15 +61,15 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
     report.tracked_pose = r.world_from_live;
     if (r.ok) pose_ = r.world_from_live;
   }
-  if (known_pose) {
-    pose_ = *known_pose;
+  if (hints.known_pose) {
+    pose_ = *hints.known_pose;
     report.tracked = true;
   }
 
   // F and Upsilon: fuse only frames whose pose is known (the first, or tracked ones); a frame
   // that failed to track keeps the last good pose and the model as it was. Without fusion the
   // model is still ray cast at the new pose: the next frame tracks against it.
-  const bool fuse = fusion == Fusion::on || fused_ == 0;
+  const bool fuse = hints.fusion == Fusion::on || fused_ == 0;
   if (fused_ == 0 || report.tracked) {
     stream_.begin();
     if (fuse) {

@@ -52,15 +52,28 @@ inline std::string tracking_label(const FrameReport& r, bool first_frame) {
 // verification compares the live frames against the scene as it was mapped.
 enum class Fusion { on, off };
 
+// What process_frame may know of a frame besides its images.
+struct FrameHints {
+  // Fused at this pose (e.g. ground truth) instead of the tracked one; tracking still runs, and
+  // the report holds its estimate in `tracked_pose`.
+  const Pose* known_pose = nullptr;
+  // Where E starts from instead of the last pose: the robot's head kinematics predict the
+  // camera's motion. A table seen from above with little on it constrains the camera's turn
+  // about the table's normal only through its texture and a few object sides; from the last
+  // pose, a head panning 2.3 degrees a frame was followed by a tenth of it and SLAM drifted
+  // 9 cm in 40 frames (one box on the default table). From the prediction E has only the
+  // kinematics' error to correct.
+  std::optional<Pose> guess;
+  Fusion fusion = Fusion::on;
+};
+
 class SceneSlam {
  public:
   SceneSlam(engine::Context& context, const Intrinsics& intrinsics, const SceneSlamConfig& config,
             const Pose& initial_world_from_camera);
 
-  // With `known_pose` the frame is fused at that pose (e.g. ground truth) instead of the tracked
-  // one; tracking still runs, and the report holds its estimate in `tracked_pose`.
   FrameReport process_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                            const Pose* known_pose = nullptr, Fusion fusion = Fusion::on);
+                            const FrameHints& hints = {});
 
   // Preprocesses a frame (its metric depth and intensity only: live().level(0)'s depth, vertex
   // and normal maps are left as they were) and ray casts S_0 at a pose known from elsewhere,

@@ -41,7 +41,10 @@ inline void expect_run(const std::filesystem::path& out, const RunExpectation& e
   for (const char* f : {"scene.glb", "scene.ply", "trajectory.txt", "candidates.json", "metrics.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   }
-  EXPECT_EQ(read_json(out / "metrics.json")["tracking_failures"], 0);
+  const auto metrics = read_json(out / "metrics.json");
+  EXPECT_EQ(metrics["tracking_failures"], 0);
+  // The simulated head's kinematics are exact: SLAM's camera stays within a centimetre of them.
+  EXPECT_LT(metrics["explore_slam_vs_head"]["m"]["max"].get<double>(), 0.01) << metrics.dump(1);
   EXPECT_TRUE(std::filesystem::exists(out / "figures" / "discovery_000000.png"));
 
   const auto report = read_json(out / "report.json");

@@ -3,6 +3,9 @@
 // pose changes; heal_frame makes S_0 take what changed in one frame and leaves the robot out.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <numbers>
+
 #include "host/io/rgbd_dataset.h"
 #include "host/slam/scene_slam.h"
 #include "host/slam/volume_fit.h"
@@ -44,7 +47,7 @@ TEST_F(SceneSlamGpu, WithoutFusionTracksAndLeavesTheModelAsItWas) {
   }
   const TsdfGrid before = slam.volume().download(context());
   const auto f = dataset->load(4);
-  const FrameReport r = slam.process_frame(f.depth, f.rgba, nullptr, Fusion::off);
+  const FrameReport r = slam.process_frame(f.depth, f.rgba, {.fusion = Fusion::off});
   ASSERT_TRUE(r.tracked) << r.failure;
   EXPECT_EQ(r.integrate_ms, 0.0);
   EXPECT_GT(r.raycast_ms, 0.0);
@@ -113,7 +116,7 @@ TEST_F(SceneSlamGpu, HealFrameTakesWhatChangedInOneFrameAndLeavesTheMaskedRobotO
     SceneSlam slam = make_slam();
     for (std::size_t i = 0; i < 5; ++i) {
       const auto f = dataset->load(i);
-      slam.process_frame(f.depth, f.rgba, &sequence.world_from_camera[i]);
+      slam.process_frame(f.depth, f.rgba, {.known_pose = &sequence.world_from_camera[i]});
     }
     Image<std::uint32_t> mask(w, h);
     for (int y = 0; y < h; ++y) {
@@ -151,6 +154,39 @@ TEST_F(SceneSlamGpu, HealFrameTakesWhatChangedInOneFrameAndLeavesTheMaskedRobotO
   const Share fused = heal_with(1u);
   EXPECT_LT(fused.left_new, 0.2) << "one ordinary frame against five should leave the ghost";
   EXPECT_GT(fused.right_old, 0.95);
+}
+
+// A camera that moves faster than E's basin from the last pose (8 cm and 6 degrees a frame),
+// with a prediction of each frame's pose as the robot's head kinematics give it (here the
+// truth, off by 2 cm and 1 degree): E starts from the prediction and corrects its error.
+TEST_F(SceneSlamGpu, TrackingStartsFromTheGuessAndCorrectsItsError) {
+  test::TempDir fast_dir;
+  const test::SyntheticSequence fast = test::write_synthetic_sequence(fast_dir.path(), 4, 0.08, 6.0);
+  const auto frames = io::open_dataset(fast_dir.path(), io::DatasetFormat::Auto, std::nullopt);
+  const auto track = [&](bool guessed) {
+    SceneSlamConfig config;
+    config.volume = fit_volume(frames->load(0).depth, fast.intrinsics, fast.world_from_camera[0], config.preprocess,
+                               {.resolution = 128});
+    SceneSlam slam(context(), fast.intrinsics, config, fast.world_from_camera[0]);
+    double worst = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto f = frames->load(i);
+      FrameHints hints;
+      if (guessed && i > 0) {
+        hints.guess = fast.world_from_camera[i] * Eigen::Translation3d(0.02, 0.0, 0.0) *
+                      Eigen::AngleAxisd(std::numbers::pi / 180, Eigen::Vector3d::UnitY());
+      }
+      const FrameReport r = slam.process_frame(f.depth, f.rgba, hints);
+      if (i > 0 && !r.tracked) return 1.0;  // lost
+      worst = std::max(worst, (fast.world_from_camera[i].inverse() * r.world_from_camera).translation().norm());
+    }
+    return worst;
+  };
+  const double with_guess = track(true), without = track(false);
+  std::printf("[ measure  ] worst camera error: %.1f mm from the guess, %.1f mm from the last pose (1000 = lost)\n",
+              with_guess * 1e3, without * 1e3);
+  EXPECT_LT(with_guess, 5e-3) << "the guess is 20 mm off: E corrected it";
+  EXPECT_GT(without, 10e-3) << "the motion is within reach from the last pose: the test shows nothing";
 }
 
 }  // namespace
