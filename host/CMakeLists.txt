@@ -5,6 +5,7 @@ add_library(slamm_host STATIC
   core/pose.cpp
   core/progress_line.cpp
   core/stats.cpp
+  core/circle_fit.cpp
   io/atomic_file.cpp
   io/frame_folder.cpp
   io/gltf_writer.cpp

@@ -1,10 +1,20 @@
 #include "robot/planning/target_box.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamm::planning {
 
 double TargetBox::half_extent_along(const Eigen::Vector3d& unit) const {
+  if (round()) {
+    // Round about its up axis (or a sphere): a box's support would be sqrt(2) too wide between
+    // its axes, and a grasp across them would be judged too wide for the fingers.
+    if (*kind == sim::ShapeKind::kSphere) return extents.maxCoeff() / 2;
+    const int up = up_axis();
+    const double along_up = unit.dot(axis(up));
+    const double radius = std::max(extents[(up + 1) % 3], extents[(up + 2) % 3]) / 2;
+    return std::sqrt(std::max(0.0, 1 - along_up * along_up)) * radius + std::abs(along_up) * extents[up] / 2;
+  }
   double h = 0;
   for (int i = 0; i < 3; ++i) h += std::abs(unit.dot(axis(i))) * extents[i] / 2;
   return h;

@@ -18,7 +18,8 @@ struct TargetBox {
 
   Eigen::Vector3d centre() const { return T_base_box.translation(); }
   Eigen::Vector3d axis(int i) const { return T_base_box.linear().col(i); }
-  // Half the box's extent along a unit direction (its support distance from the centre).
+  // Half the box's extent along a unit direction (its support distance from the centre; for a
+  // round kind, the round shape's).
   double half_extent_along(const Eigen::Vector3d& unit) const;
   // Index of the box axis most aligned with the base's z.
   int up_axis() const;

@@ -217,6 +217,76 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
               off.y() * 1e3, off.z() * 1e3, size_error.x() * 1e3, size_error.y() * 1e3, size_error.z() * 1e3);
   EXPECT_LT(off.head<2>().norm(), 0.004);
   EXPECT_LT(size_error.head<2>().cwiseAbs().maxCoeff(), 0.006);
+  EXPECT_FALSE(box.round) << "a box taken for a cylinder";
+}
+
+// A grid of vertices p(i, j), i along, j up, triangulated (for model_box: its normals).
+template <typename Vertex>
+Mesh grid_mesh(int along, int up, Vertex vertex) {
+  Mesh mesh;
+  for (int j = 0; j < up; ++j) {
+    for (int i = 0; i < along; ++i) {
+      const Eigen::Vector3d p = vertex(i, j);
+      mesh.positions.emplace_back(p.x(), p.y(), p.z());
+    }
+  }
+  for (int j = 0; j + 1 < up; ++j) {
+    for (int i = 0; i + 1 < along; ++i) {
+      const auto v = static_cast<std::uint32_t>(j * along + i), a = static_cast<std::uint32_t>(along);
+      mesh.indices.insert(mesh.indices.end(), {v, v + 1, v + a, v + 1, v + a + 1, v + a});
+    }
+  }
+  return mesh;
+}
+
+// A round object's model seen from one side (its mesh: the near 200 degrees of a cylinder's
+// side, 0.5 mm of noise): the bounds centre lies towards the camera by about a third of the
+// radius; model_box takes it for round and centres it on the axis, 2 r wide. Two sides of a
+// small box (an L, what one view of it shows) are not taken for round.
+TEST_F(ObjectModelGpu, AModelBoxOfARoundObjectIsCentredOnItsAxis) {
+  std::mt19937 rng(test::fresh_seed());
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> noise(0, 0.0005);
+  const double radius = 0.02 + 0.02 * u(rng), height = 0.05 + 0.05 * u(rng), yaw = 2 * std::numbers::pi * u(rng);
+  const Eigen::Vector3d axis(0.1 * u(rng), 0.1 + 0.1 * u(rng), 0);
+  OrientedBox discovered;
+  discovered.centre = axis + Eigen::Vector3d(0.005, 0, height / 2);
+  discovered.axes = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  discovered.extents = Eigen::Vector3d(2 * radius + 0.01, 2 * radius, height);
+  const objects::ObjectModel model(context(), kK, discovered);
+  const double seen_from = 2 * std::numbers::pi * u(rng), seen = 200.0 / 180 * std::numbers::pi;
+  // Vertices 2 mm apart, as marching cubes places them in a model of 2 mm voxels.
+  const int columns = static_cast<int>(seen * radius / 0.002), rows = static_cast<int>(height / 0.002);
+  const Mesh mesh = grid_mesh(columns, rows, [&](int i, int j) {
+    const double a = seen_from + seen * i / (columns - 1), r = radius + noise(rng);
+    return Eigen::Vector3d(axis.x() + r * std::cos(a), axis.y() + r * std::sin(a), height * j / (rows - 1));
+  });
+  const ModelBox box = model_box(model, mesh);
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const auto& v : mesh.positions) {
+    lo = lo.cwiseMin(Eigen::Vector2d(v.x, v.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(v.x, v.y));
+  }
+  const double bounds_off = ((lo + hi) / 2 - axis.head<2>()).norm();
+  const double off = (box.world_from_box.translation() - axis).head<2>().norm();
+  std::printf("[ measure  ] radius %.1f mm: centre %.1f mm off the axis (the bounds' %.1f mm), extents %.1f x %.1f mm\n",
+              radius * 1e3, off * 1e3, bounds_off * 1e3, box.extents.x() * 1e3, box.extents.y() * 1e3);
+  ASSERT_TRUE(box.round);
+  EXPECT_LT(off, 0.0015);
+  EXPECT_NEAR(box.extents.x(), 2 * radius, 0.003);
+  EXPECT_NEAR(box.extents.y(), 2 * radius, 0.003);
+  EXPECT_EQ(model_estimate(box, "round").kind, sim::ShapeKind::kCylinder);
+
+  // The L: two 3-5 cm sides of a box standing in the same place, with the same noise.
+  const double side = 0.03 + 0.02 * u(rng);
+  const Eigen::Vector2d e0(std::cos(seen_from), std::sin(seen_from)), e1(-e0.y(), e0.x());
+  const int half = static_cast<int>(side / 0.002);
+  const Mesh l_mesh = grid_mesh(2 * half + 1, rows, [&](int i, int j) {
+    const double t = side * (i - half) / half;  // along the L, through its corner at i = half
+    const Eigen::Vector2d q = axis.head<2>() + (t < 0 ? -t * e0 : t * e1) + noise(rng) * (e0 + e1).normalized();
+    return Eigen::Vector3d(q.x(), q.y(), height * j / (rows - 1));
+  });
+  EXPECT_FALSE(model_box(model, l_mesh).round) << "two " << side * 1e3 << " mm sides of a box";
 }
 
 // The hand hides the box while it pushes it 6-8 cm away (frames that are all robot); when the

@@ -370,6 +370,33 @@ TEST(GraspGenerator, FigureFitsBoxesDoNot) {
   }
 }
 
+// A perceived round object (model_box's upright cylinder: a box 2 r wide, marked round) is 2 r
+// across whichever way the fingers close, not a box's sqrt(2) more between its axes, so the
+// grasps spread around it are all judged as wide as its diameter.
+TEST(GraspGenerator, ARoundTargetIsAsWideAsItsDiameterEveryWay) {
+  const robot::RobotModel model = robot::baxter_model();
+  const RobotCollisionModel robot(model);
+  const GripperGeometry g = gripper_geometry(robot, robot::Side::right);
+  const PlanningScene planning = planning_scene_from(sim::default_scene());
+  const double table_z = planning.table.T_base_top.translation().z();
+  ObjectEstimate e;
+  e.name = "round";
+  e.kind = sim::ShapeKind::kCylinder;
+  e.extents = Eigen::Vector3d(0.048, 0.048, 0.076);
+  e.T_world_object.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  e.T_world_object.translation() = Eigen::Vector3d(0.74, -0.05, table_z + 0.038);
+  const TargetBox box = target_box(e, Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(box.round());
+  for (int i = 0; i < 16; ++i) {
+    const double a = i * std::numbers::pi / 8;
+    EXPECT_NEAR(box.half_extent_along(Eigen::Vector3d(std::cos(a), std::sin(a), 0)), 0.024, 1e-12) << a;
+  }
+  EXPECT_NEAR(box.half_extent_along(Eigen::Vector3d::UnitZ()), 0.038, 1e-12);
+  const auto grasps = generate_grasps(box, g, table_z, Eigen::Vector3d(0, -0.26, 0.13));
+  ASSERT_FALSE(grasps.empty());
+  for (const GraspCandidate& c : grasps) EXPECT_NEAR(c.width, 0.048, 1e-12) << c.label;
+}
+
 TEST(PokeGenerator, PushesKeepTheObjectOnTheTableAndAwayFromOthers) {
   const robot::RobotModel model = robot::baxter_model();
   const RobotCollisionModel robot(model);
