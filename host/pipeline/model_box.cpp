@@ -93,20 +93,36 @@ ModelBox model_box(const objects::ObjectModel& model, const Mesh& mesh, const Ro
   Eigen::Vector3d centre = (lo + hi) / 2;
   // The volume's third axis is the support plane's normal (the discovered box's): up, in the
   // model's frame.
+  // Fitted in slices: a model whose object stands a few degrees off the volume's axis (E's
+  // estimate of its turn is a little off, and what it fused follows) has its section's centre
+  // shift by millimetres over the band's height, which one circle for the whole band takes
+  // for noise (the default scene's figure: 1.7 mm rms over the band, 1.0 in the world's).
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh);
-  std::vector<SectionPoint> section;
-  const double z0 = lo.z() + rule.band_low * box.extents.z(), z1 = lo.z() + rule.band_high * box.extents.z();
+  std::vector<std::vector<SectionPoint>> slices(static_cast<std::size_t>(rule.slices));
+  const double z0 = lo.z() + rule.band_low * box.extents.z();
+  const double slice = (rule.band_high - rule.band_low) * box.extents.z() / rule.slices;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const auto& v = mesh.positions[i];
     const Eigen::Vector3d p = volume_from_object * Eigen::Vector3d(v.x, v.y, v.z);
-    if (p.z() < z0 || p.z() > z1) continue;
+    const double k = std::floor((p.z() - z0) / slice);
+    if (!(k >= 0 && k < rule.slices)) continue;
     const Eigen::Vector3d n = volume_from_object.linear() * normals[i].normalized();
-    section.push_back({p.head<2>(), n.head<2>()});
+    slices[static_cast<std::size_t>(k)].push_back({p.head<2>(), n.head<2>()});
   }
-  if (const auto c = round_section(section, box.extents, rule)) {
+  Eigen::Vector2d axis = Eigen::Vector2d::Zero();
+  double radius = 0;
+  int round = 0;
+  for (const auto& points : slices) {
+    if (const auto c = round_section(points, box.extents, rule)) {
+      axis += c->centre;
+      radius = std::max(radius, c->radius);
+      ++round;
+    }
+  }
+  if (2 * round > rule.slices) {
     box.round = true;
-    centre.head<2>() = c->centre;
-    box.extents.head<2>().setConstant(2 * c->radius);
+    centre.head<2>() = axis / round;
+    box.extents.head<2>().setConstant(2 * radius);
   }
   box.world_from_box = model.world_from_object() * object_from_volume * Eigen::Translation3d(centre);
   return box;

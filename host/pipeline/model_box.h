@@ -6,8 +6,8 @@
 // The bounds centre on what was seen: an object's far side is short of it, so their middle lies
 // towards the camera (the default scene's figure: 7.7 mm). A grasp of a round object that far
 // off its axis closes on its flank, and the figure slid out of the fingers as the arm lifted
-// it (4 mm off it was held). So the cross-section of the mesh's middle height is fitted with a
-// circle, and where it is one (the points close to it, their normals pointing away from its
+// it (4 mm off it was held). So the cross-sections of the mesh's middle height are fitted with
+// circles, and where they are ones (the points close to it, their normals pointing away from its
 // centre), the box is centred on its axis, 2 r wide both ways, and the planner told the
 // object is round.
 #pragma once
@@ -31,7 +31,10 @@ struct ModelBox {
 
 struct RoundnessRule {
   double band_low = 0.25, band_high = 0.75;  // the heights (shares of the box's) whose vertices are fitted
-  std::size_t min_points = 40;
+  // The band's slices, each fitted on its own; most must be round (a part that stands out -
+  // the figure's goggles - spoils one).
+  int slices = 3;
+  std::size_t min_points = 30;                // per slice
   // Of the points' distances to the circle: the mesh's own noise is a millimetre or so (the
   // default scene's figure 1.1 mm, 5 % of its radius; its button 0.4 mm); two sides of a box
   // fit a circle with an rms of a tenth of its radius or more, whatever their lengths.
