@@ -93,6 +93,13 @@ bool ObjectLearner::reacquire(const LearnerFrame& frame, const Image<std::uint32
   return true;
 }
 
+bool ObjectLearner::still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b& moved) {
+  if (moved.empty() || !at_rest_) return at_rest_ = false;
+  cv::Mat1b touched;
+  cv::bitwise_and(dilated(silhouette, config_.inflate_px), moved, touched);
+  return at_rest_ = cv::countNonZero(touched) == 0;
+}
+
 ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                                          const cv::Mat1b& moved) {
   auto prediction = model_.predict(frame.world_from_camera);
@@ -113,8 +120,16 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
   }
   const int predicted_pixels = cv::countNonZero(prediction.silhouette);
   const bool visible = cv::countNonZero(last_mask_) >= config_.min_visible_share * predicted_pixels;
-  ObjectFrameReport report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera,
-                                                   visible, found ? config_.reacquired_motion_scale : 1.0);
+  ObjectFrameReport report;
+  if (still_untouched(prediction.silhouette, moved)) {
+    // Where the model's frame was set: fused at T_wi as it is, no E (see at_rest_). Its pose is
+    // known whether or not the frame shows enough of it to fuse.
+    if (visible) report = model_.fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera);
+    report.tracked = true;
+  } else {
+    report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera, visible,
+                                   found ? config_.reacquired_motion_scale : 1.0);
+  }
   spdlog::debug("object learner: silhouette {} px, object {} px, tracked {} ({:.0f} % inliers) {}",
                 predicted_pixels, report.pixels, report.tracked, 100 * report.inlier_share, report.failure);
   (report.tracked ? frames_tracked_ : frames_lost_) += 1;

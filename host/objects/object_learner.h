@@ -64,8 +64,9 @@ class ObjectLearner {
   int seed(const std::vector<LearnerFrame>& frames, const std::vector<cv::Mat1i>& labels, int label);
 
   // Tracks and fuses one live frame; `robot` is the self-mask (non-zero = robot; may be
-  // empty); `moved` (255 = the scene changed there, Gamma's motion; may be empty) is where a
-  // lost object is looked for.
+  // empty); `moved` (255 = the scene changed there, Gamma's motion; may be empty) tells when
+  // the object starts to move (until then it is fused where it stands, without E) and is where
+  // a lost object is looked for.
   ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                             const cv::Mat1b& moved = {});
 
@@ -92,6 +93,16 @@ class ObjectLearner {
   // predicted surface's centroid meets the blob's. False (T_wi as it was) when none is there.
   bool reacquire(const LearnerFrame& frame, const Image<std::uint32_t>& exclude, const cv::Mat1b& moved);
 
+  // True until motion verification first sees the scene change around the object's predicted
+  // silhouette: until then the object stands where the model's frame was set, and each frame
+  // is fused there without E. A plain box seen from above shows E its top and a side or two,
+  // which leave it free to slide along them; tracked while it stood still, the default
+  // scene's blue box crept along its front face and its silhouette grew from 2100 to 3300
+  // pixels before the hand arrived, every frame fused a little further along.
+  bool at_rest_ = true;
+  // Whether the object is still at rest (no motion in `moved` within the inflated silhouette);
+  // false for good once it was not, and whenever `moved` is empty (nothing says so).
+  bool still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b& moved);
   int frames_tracked_ = 0, frames_lost_ = 0, lost_streak_ = 0, reacquisitions_ = 0;
   Pose last_tracked_ = Pose::Identity();  // T_wi when the object was last tracked (or seeded)
   std::map<std::string, int> lost_reasons_;

@@ -220,6 +220,41 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
   EXPECT_FALSE(box.round) << "a box taken for a cylinder";
 }
 
+// Until motion verification sees the scene change around it, the object stands where its
+// model's frame was set: each frame is fused there, E does not run (T_wi stays exactly as it
+// was). Once motion reaches it, it is tracked from then on, also on frames whose motion mask
+// happens to be empty around it (a slide after that is followed, not missed).
+TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt) {
+  std::mt19937 rng(test::fresh_seed());
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Pose start = box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+  objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
+  seed_views(learner, start);
+  const Pose camera = look_at(start.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), start.translation());
+  const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0}), moving(kK.height, kK.width, std::uint8_t{255});
+  const Frame at_rest = render(camera, start);
+  const int fused_before = learner.model().frames_fused();
+  for (int i = 0; i < 4; ++i) {
+    const auto report = learner.observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
+    EXPECT_TRUE(report.tracked && report.fused) << report.failure;
+  }
+  EXPECT_EQ(learner.model().frames_fused(), fused_before + 4);
+  EXPECT_TRUE(learner.model().world_from_object().isApprox(Pose::Identity(), 1e-12)) << "E ran on a still object";
+
+  // Pushed 2 cm over 8 frames, the motion mask showing it only on the first half.
+  const Eigen::Vector3d slide(0.02 * u(rng), 0.02 * u(rng), 0);
+  const Eigen::Vector3d push = slide.norm() > 1e-3 ? slide : Eigen::Vector3d(0.02, 0, 0);
+  Pose truth = start;
+  for (int s = 1; s <= 8; ++s) {
+    truth = box_pose(start.translation().x() + s / 8.0 * push.x(), start.translation().y() + s / 8.0 * push.y(), 0);
+    truth.linear() = start.linear();
+    const Frame f = render(camera, truth);
+    const auto report = learner.observe({&f.depth, &f.rgba, camera}, {}, s <= 4 ? moving : still);
+    EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
+  }
+  EXPECT_LT(corner_error(learner.model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
+}
+
 // A grid of vertices p(i, j), i along, j up, triangulated (for model_box: its normals).
 template <typename Vertex>
 Mesh grid_mesh(int along, int up, Vertex vertex) {
