@@ -20,12 +20,13 @@ TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheet) {
   const TempDir out;
   const auto r = run_slamm("run --out '" + out.path().string() + "' --explore-frames 60");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  // Issue 6 asks for every model within 3 mm; today the blue box, lost under the hand while it
-  // turns and never re-acquired, ends at 5.1 mm, the other five at 0.3-1.5 mm.
+  // Issue 6 asks for every model within 3 mm. Since a still object is fused where it stands
+  // (not tracked) all six are: 0.2-0.8 mm in session 11's run with --grasp; the blue box,
+  // tracked while it stood still, was 4.5-6.2 mm before.
   test::expect_run(out.path(),
                    {.objects = {"gray_box", "tape_dispenser", "yellow_button", "green_android", "blue_box", "yellow_figure"},
                     .rejected = {{"white_paper", "no motion in its footprint"}},
-                    .within_3mm = 5},
+                    .within_3mm = 6},
                    r.out);
 }
 

@@ -16,8 +16,9 @@ TEST(RunWorkbench, VerifiesTheObjectsThatMoveRejectsTheMatAndReportsTheUnreachab
   const auto r = test::run_slamm("run --scene '" SLAMM_SOURCE_DIR "/assets/scenes/workbench.json' --out '" +
                                  out.path().string() + "' --explore-frames 60");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  // Issue 6 asks for every model within 3 mm; today the green book ends at 4.1 mm (its top is
-  // fused a few millimetres high while it turns), the other four at 0.5-2.4 mm.
+  // Issue 6 asks for every model within 3 mm; today the green book ends at 3.7 mm (a flat,
+  // plain slab: while it turns E slides along its top, and the model holds a second copy of it
+  // a little offset), the other four at 0.25-0.61 mm (session 11).
   test::expect_run(out.path(),
                    {.objects = {"red_tin", "green_book", "white_mug", "purple_cube", "orange_puck"},
                     .rejected = {{"place_mat", "no motion in its footprint"}, {"far_box", "unreachable"}},
