@@ -169,16 +169,25 @@ double corner_error(const Pose& world_from_object, const Pose& start, const Pose
   return worst;
 }
 
+// A box somewhere near (0, 0.1) at any yaw, and the still camera that watches it being pushed.
+Pose random_start(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  return box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+}
+
+Pose still_camera(const Pose& box) {
+  return look_at(box.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), box.translation());
+}
+
 TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
   std::mt19937 rng(test::fresh_seed());
   std::uniform_real_distribution<double> u(-1, 1);
-  const Pose start = box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+  const Pose start = random_start(rng);
   objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
   seed_views(learner, start);
-  const Eigen::Vector3d target = start.translation();
 
   // Push: the box slides up to 3 cm and turns up to 8 degrees over 12 frames; the camera stands still.
-  const Pose camera = look_at(target + Eigen::Vector3d(0.1, -0.7, 0.5), target);
+  const Pose camera = still_camera(start);
   const Eigen::Vector3d slide(0.03 * u(rng), 0.03 * u(rng), 0);
   const double turn = 8 * std::numbers::pi / 180 * u(rng);
   Pose truth = start;
@@ -227,10 +236,10 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
 TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt) {
   std::mt19937 rng(test::fresh_seed());
   std::uniform_real_distribution<double> u(-1, 1);
-  const Pose start = box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+  const Pose start = random_start(rng);
   objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
   seed_views(learner, start);
-  const Pose camera = look_at(start.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), start.translation());
+  const Pose camera = still_camera(start);
   const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0}), moving(kK.height, kK.width, std::uint8_t{255});
   const Frame at_rest = render(camera, start);
   const int fused_before = learner.model().frames_fused();
@@ -330,10 +339,10 @@ TEST_F(ObjectModelGpu, AModelBoxOfARoundObjectIsCentredOnItsAxis) {
 TEST_F(ObjectModelGpu, ReacquiresABoxPushedAwayUnderTheHand) {
   std::mt19937 rng(test::fresh_seed());
   std::uniform_real_distribution<double> u(-1, 1);
-  const Pose start = box_pose(0.02 * u(rng), 0.1 + 0.02 * u(rng), u(rng));
+  const Pose start = random_start(rng);
   objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
   seed_views(learner, start);
-  const Pose camera = look_at(start.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), start.translation());
+  const Pose camera = still_camera(start);
   // The hand arrives: with half of the box hidden the frame is tracked but not fused.
   {
     const Frame f = render(camera, start);
