@@ -39,6 +39,7 @@ add_library(slamm_host STATIC
   pipeline/fuse_job.cpp
   pipeline/model_box.cpp
   pipeline/model_error.cpp
+  pipeline/grasp_follower.cpp
   pipeline/motion_watch.cpp
   pipeline/object_export.cpp
   pipeline/run_figures.cpp

@@ -68,6 +68,7 @@ slamm_test(test_object_appearance_gpu "gpu" host/test_object_appearance_gpu.cpp)
 slamm_test(test_candidate_verdicts "unit" host/test_candidate_verdicts.cpp)
 # A grasp that loses its object (CommandQueue over the simulated robot: planner and physics).
 slamm_test(test_grasp_drop "unit" host/test_grasp_drop.cpp)
+slamm_test(test_grasp_follower "unit" host/test_grasp_follower.cpp)
 slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.

@@ -101,7 +101,11 @@ bool ObjectLearner::still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b
 }
 
 ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
-                                         const cv::Mat1b& moved) {
+                                         const cv::Mat1b& moved, const Pose* guess) {
+  if (guess) {
+    model_.place(*guess);
+    at_rest_ = false;
+  }
   auto prediction = model_.predict(frame.world_from_camera);
   if (prediction.silhouette.empty()) {
     ++frames_lost_;
@@ -112,7 +116,7 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
   if (!robot.pixels.empty()) exclude = from_mat(dilated(to_mat(robot), config_.robot_margin_px));
   last_mask_ = mask_from(frame, prediction.silhouette, exclude);
   bool found = false;
-  if (lost_streak_ > 0) {
+  if (lost_streak_ > 0 && !guess) {
     // Predicted again either way: the search casts from where the object was last tracked.
     found = reacquire(frame, exclude, moved);
     prediction = model_.predict(frame.world_from_camera);

@@ -3,6 +3,8 @@
 // the camera's poses came from the scene's SLAM), then every live frame while the robot moves
 // it is tracked and fused: the model's predicted silhouette, inflated by what the object can
 // move in a frame, bounds its pixels; the support plane and the robot's links are cut away.
+// Until motion verification sees it move the object is fused where it stands, without E; while
+// a hand carries it, E starts where the hand took it.
 #pragma once
 
 #include <cstdint>
@@ -66,9 +68,10 @@ class ObjectLearner {
   // Tracks and fuses one live frame; `robot` is the self-mask (non-zero = robot; may be
   // empty); `moved` (255 = the scene changed there, Gamma's motion; may be empty) tells when
   // the object starts to move (until then it is fused where it stands, without E) and is where
-  // a lost object is looked for.
+  // a lost object is looked for. `guess`: where the object is predicted to be (the hand that
+  // carries it, GraspFollower): E starts there, and a lost object is not searched for.
   ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
-                            const cv::Mat1b& moved = {});
+                            const cv::Mat1b& moved = {}, const Pose* guess = nullptr);
 
   const ObjectModel& model() const noexcept { return model_; }
   int frames_tracked() const noexcept { return frames_tracked_; }

@@ -60,6 +60,12 @@ class CommandQueue {
   // How the latest grasp lost its object (the fingers closed on nothing, or it slipped out);
   // empty while it holds, and after a plan that was not a grasp.
   const std::optional<std::string>& dropped() const { return dropped_; }
+  // The arm whose fingers hold the grasped object while it moves (a trajectory after the
+  // grasp's close is running and nothing was dropped); nullopt otherwise.
+  std::optional<robot::Side> holding() const {
+    if (running_label_.empty() || !running_holds_ || running_kind_ != Step::Kind::trajectory) return std::nullopt;
+    return running_side_;
+  }
   const std::vector<nlohmann::json>& log() const { return log_; }
 
  private:

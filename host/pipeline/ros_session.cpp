@@ -141,6 +141,7 @@ bool RosSession::idle() const { return impl_->index >= impl_->options.explore_fr
 
 const std::optional<std::string>& RosSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
 const std::optional<std::string>& RosSession::dropped() const { return impl_->commands.dropped(); }
+std::optional<robot::Side> RosSession::holding() const { return impl_->commands.holding(); }
 
 std::string RosSession::frame_source_note() const {
   return fmt::format("camera wait {:.0f} ms", impl_->wait_ms / std::max(impl_->index, 1));

@@ -46,6 +46,7 @@ class RosSession final : public RunSession {
   bool idle() const override;
   const std::optional<std::string>& last_plan_failure() const override;
   const std::optional<std::string>& dropped() const override;
+  std::optional<robot::Side> holding() const override;
   std::string frame_source_note() const override;
   void report_status(const std::string& json) override;
   void report_object(int id, const Pose& world_from_object) override;

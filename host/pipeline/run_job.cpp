@@ -33,6 +33,7 @@
 #include "host/pipeline/candidate_box.h"
 #include "host/pipeline/discovery_input.h"
 #include "host/pipeline/discovery_report.h"
+#include "host/pipeline/grasp_follower.h"
 #include "host/pipeline/model_box.h"
 #include "host/pipeline/model_error.h"
 #include "host/pipeline/motion_watch.h"
@@ -298,6 +299,7 @@ void run_loop(const RunOptions& o) {
                                       int max_frames) {
     Watched w;
     FreshMotion fresh_motion;
+    GraspFollower follower(session.robot_model());
     int idle_frames = 0;
     double best_share = -1;
     while (idle_frames < o.settle_frames && w.frames < max_frames) {
@@ -316,7 +318,11 @@ void run_loop(const RunOptions& o) {
         // Once a grasp lost its object, what the camera sees of it falling is not its shape.
         if (learner && !session.dropped()) {
           const auto l0 = Clock::now();
-          learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh);
+          // Carried by a hand, the object is where the hand took it.
+          const std::optional<Pose> carried =
+              follower.predict(session.holding(), pose, *r.joints, learner->model().world_from_object());
+          learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh, carried ? &*carried : nullptr);
+          follower.update(learner->model().world_from_object());
           learn_ms.push_back(ms_since(l0));
         }
         const double share = verdicts.evidence()[i].max_share;

@@ -71,6 +71,9 @@ class RunSession {
   // How the latest grasp lost its object - the fingers closed on nothing, or it slipped out
   // while carried; the arm then stopped and released. Empty while it holds, and after a poke.
   virtual const std::optional<std::string>& dropped() const = 0;
+  // The arm that carries the grasped object now (lifting, carrying or turning it); nullopt
+  // when none does.
+  virtual std::optional<robot::Side> holding() const = 0;
   // For the progress line: what producing a frame costs (rendering, or waiting for the camera).
   virtual std::string frame_source_note() const = 0;
 

@@ -266,6 +266,7 @@ bool SimSession::idle() const { return impl_->idle(); }
 
 const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
 const std::optional<std::string>& SimSession::dropped() const { return impl_->commands.dropped(); }
+std::optional<robot::Side> SimSession::holding() const { return impl_->commands.holding(); }
 std::string SimSession::frame_source_note() const {
   return fmt::format("render {:.0f} ms", impl_->render_ms / std::max(impl_->frame_index, 1));
 }

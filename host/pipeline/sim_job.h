@@ -92,6 +92,7 @@ class SimSession final : public RunSession {
   bool idle() const override;
   const std::optional<std::string>& last_plan_failure() const override;
   const std::optional<std::string>& dropped() const override;
+  std::optional<robot::Side> holding() const override;
   std::string frame_source_note() const override;
   // JSON text of objects.json / robot.json for the frames stepped so far.
   std::string objects_json() const;

@@ -1,0 +1,35 @@
+// While an arm carries a grasped object, the object moves with the hand: the hand's kinematics
+// predict where it is on each frame, held in the fingers as it was when the carrying began (and
+// as E found it since). Without it the object's model lost the figure as the arm lifted it - the
+// arm moves it a few centimetres a frame, beyond the silhouette's margin, and the hand hides
+// half of it - and learned nothing of the sides the turns showed.
+#pragma once
+
+#include <optional>
+
+#include "host/core/pose.h"
+#include "robot/kinematics/forward_kinematics.h"
+#include "robot/kinematics/robot_model.h"
+
+namespace slamm {
+
+class GraspFollower {
+ public:
+  explicit GraspFollower(const robot::RobotModel& model) : model_(model) {}
+
+  // The object's pose for this frame in `world_from_camera`'s world (SLAM's), or nullopt when no
+  // arm holds it (`holding`: RunSession::holding()). `world_from_camera`: the head camera then,
+  // `joints`: the robot's state the frame shows; `world_from_object`: the object's model pose
+  // now (the first frame of a carry anchors it in the hand).
+  std::optional<Pose> predict(std::optional<robot::Side> holding, const Pose& world_from_camera,
+                              const robot::RobotState& joints, const Pose& world_from_object);
+  // After the frame was learned from: where the model put the object anchors it in the hand.
+  void update(const Pose& world_from_object);
+
+ private:
+  const robot::RobotModel& model_;
+  Pose world_from_hand_ = Pose::Identity();
+  std::optional<Pose> hand_from_object_;
+};
+
+}  // namespace slamm
