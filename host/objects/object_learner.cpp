@@ -131,8 +131,10 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
     if (visible) report = model_.fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera);
     report.tracked = true;
   } else {
+    // From a guess (the hand's kinematics) E needs no coarse level: the carried object shows few
+    // pixels past the fingers, and at level 2 they fell under min_inliers on most frames.
     report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera, visible,
-                                   found ? config_.reacquired_motion_scale : 1.0);
+                                   found ? config_.reacquired_motion_scale : 1.0, guess ? 1 : 2);
   }
   spdlog::debug("object learner: silhouette {} px, object {} px, tracked {} ({:.0f} % inliers) {}",
                 predicted_pixels, report.pixels, report.tracked, 100 * report.inlier_share, report.failure);

@@ -201,14 +201,14 @@ ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Ima
 
 ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                                               const cv::Mat1b& mask, const Pose& world_from_camera, bool fuse,
-                                              double motion_scale) {
+                                              double motion_scale, int coarsest_level) {
   if (!predicted_) throw std::logic_error("ObjectModel::track_and_fuse needs predict() at the frame's pose first");
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
   // The camera stands still in the world; the object moves: E estimates the camera in the
   // object's frame, from the prediction (where the object was in the last frame).
   const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), predicted_object_from_camera_,
-                                       predicted_object_from_camera_);
+                                       predicted_object_from_camera_, coarsest_level);
   report.gpu_ms += r.gpu_ms;
   report.inlier_share = r.inliers / report.pixels;
   if (!r.ok) {

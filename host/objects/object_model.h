@@ -102,10 +102,10 @@ class ObjectModel {
   // E against the last predict() (which must have been at this camera pose), then, when
   // `fuse`, F at the tracked pose; T_wi follows the estimate. A failed track fuses nothing and
   // keeps T_wi. `motion_scale` widens the plausible motion (after a re-acquisition the object
-  // may have turned far while it was hidden).
+  // may have turned far while it was hidden); `coarsest_level`: IcpTracker::track's.
   ObjectFrameReport track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                                    const cv::Mat1b& mask, const Pose& world_from_camera, bool fuse = true,
-                                   double motion_scale = 1.0);
+                                   double motion_scale = 1.0, int coarsest_level = 2);
 
   const Pose& world_from_object() const noexcept { return world_from_object_; }
   // The image window of the last predict() or fuse() (empty: the volume is out of view).

@@ -56,12 +56,12 @@ IcpSystem IcpTracker::reduce(engine::Stream& s, const TrackingLevel& live, const
 }
 
 TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, const TrackingPyramid& ref,
-                              const Pose& world_from_ref, const Pose& guess) const {
+                              const Pose& world_from_ref, const Pose& guess, int coarsest_level) const {
   TrackResult result;
   result.world_from_live = guess;
   Pose ref_from_live = world_from_ref.inverse() * guess;
   IcpSystem last;
-  for (int level = 2; level >= 0; --level) {
+  for (int level = std::clamp(coarsest_level, 0, 2); level >= 0; --level) {
     const auto l = static_cast<std::size_t>(level);
     for (int it = 0; it < params_.iterations[l]; ++it) {
       const IcpSystem system = reduce(s, live[l], ref[l], level, ref_from_live, &result.gpu_ms);

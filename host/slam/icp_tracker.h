@@ -42,8 +42,10 @@ class IcpTracker {
  public:
   IcpTracker(engine::Context& context, const Intrinsics& level0, const IcpParams& params = {});
 
+  // `coarsest_level` (2: the whole pyramid): from a guess known to be close the coarse levels
+  // add nothing, and a small object's few pixels there fall under min_inliers.
   TrackResult track(engine::Stream& stream, const TrackingPyramid& live, const TrackingPyramid& reference,
-                    const Pose& world_from_reference, const Pose& guess_world_from_live) const;
+                    const Pose& world_from_reference, const Pose& guess_world_from_live, int coarsest_level = 2) const;
 
   // One reduction at `level` for the estimate ref_from_live (the tests compare it with the CPU).
   IcpSystem reduce(engine::Stream& stream, const TrackingLevel& live, const TrackingLevel& reference, int level,

@@ -107,6 +107,28 @@ TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
   }
 }
 
+// From a guess close to the truth (a few millimetres: kinematics) the fine levels alone reach
+// the same accuracy, with fewer reductions than the whole pyramid spends.
+TEST_F(IcpGpu, FromACloseGuessTheFineLevelsAloneRecoverTheMotion) {
+  std::mt19937 scene_rng(12345);
+  make_volume(test::analytic_grid(test::random_scene(scene_rng), 160, 1.6, kVolumePose));
+  const IcpTracker tracker(context(), kK);
+  engine::Stream s(context());
+  for (int trial = 0; trial < 3; ++trial) {
+    const Pose a = random_motion(0.02, 2.0);
+    const Pose b = a * random_motion(0.02, 1.5);
+    const Pose guess = b * random_motion(0.003, 0.3);
+    const auto ref = cast(a), live = cast(b);
+    const TrackResult whole = tracker.track(s, live.pyramid(), ref.pyramid(), a, guess);
+    const TrackResult fine = tracker.track(s, live.pyramid(), ref.pyramid(), a, guess, 1);
+    ASSERT_TRUE(fine.ok && whole.ok) << fine.failure << whole.failure;
+    const Pose error = b.inverse() * fine.world_from_live;
+    EXPECT_LT(error.translation().norm(), 1e-3) << "trial " << trial;
+    EXPECT_LT(rotation_angle(error) * 180.0 / std::numbers::pi, 0.1) << "trial " << trial;
+    EXPECT_LT(fine.iterations, whole.iterations) << "trial " << trial;
+  }
+}
+
 TEST_F(IcpGpu, EstimateIsRigidWhenTheReferencePoseIsNot) {
   // The scene pipeline feeds each estimate back as the next reference pose and guess. A rotation
   // off orthonormal by e came back off by ~3e (the inverse of an isometry is its transpose), so
