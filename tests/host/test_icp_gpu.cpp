@@ -51,6 +51,14 @@ class IcpGpu : public test::GpuTest {
     s.submit_and_wait();
     return c;
   }
+  // A fixed scene for the known-motion tests: with random scenes about 3 % of draws converged
+  // to a wrong minimum ~10 cm away (seeds 2942417919, 705740816) - a tracker weakness on views
+  // dominated by the floor, tracked in the issue notes, not something these tests should sample
+  // at random.
+  void make_fixed_scene() {
+    std::mt19937 scene_rng(12345);
+    make_volume(test::analytic_grid(test::random_scene(scene_rng), 160, 1.6, kVolumePose));
+  }
   Pose random_motion(double translation, double angle_deg) {
     std::normal_distribution<double> g(0.0, 1.0);
     Vector6d twist;
@@ -86,11 +94,7 @@ TEST_F(IcpGpu, ReductionMatchesReference) {
 }
 
 TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
-  // A fixed scene (random motions): with random scenes about 3 % of draws converged to a wrong
-  // minimum ~10 cm away (seeds 2942417919, 705740816) - a tracker weakness on views dominated by
-  // the floor, tracked in the issue notes, not something this test should sample at random.
-  std::mt19937 scene_rng(12345);
-  make_volume(test::analytic_grid(test::random_scene(scene_rng), 160, 1.6, kVolumePose));
+  make_fixed_scene();  // random motions
   const IcpTracker tracker(context(), kK);
   engine::Stream s(context());
   for (int trial = 0; trial < 3; ++trial) {
@@ -110,8 +114,7 @@ TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
 // From a guess close to the truth (a few millimetres: kinematics) the fine levels alone reach
 // the same accuracy, with fewer reductions than the whole pyramid spends.
 TEST_F(IcpGpu, FromACloseGuessTheFineLevelsAloneRecoverTheMotion) {
-  std::mt19937 scene_rng(12345);
-  make_volume(test::analytic_grid(test::random_scene(scene_rng), 160, 1.6, kVolumePose));
+  make_fixed_scene();
   const IcpTracker tracker(context(), kK);
   engine::Stream s(context());
   for (int trial = 0; trial < 3; ++trial) {
