@@ -82,9 +82,11 @@ ModelBox model_box(const objects::ObjectModel& model, const Mesh& mesh, const Ro
   if (mesh.empty()) throw std::invalid_argument("model_box: the model has no surface");
   const Pose& object_from_volume = model.volume().config().world_from_volume;
   const Pose volume_from_object = object_from_volume.inverse();
+  std::vector<Eigen::Vector3d> vertices;  // in the volume's frame
+  vertices.reserve(mesh.positions.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
   for (const auto& v : mesh.positions) {
-    const Eigen::Vector3d p = volume_from_object * Eigen::Vector3d(v.x, v.y, v.z);
+    const Eigen::Vector3d& p = vertices.emplace_back(volume_from_object * Eigen::Vector3d(v.x, v.y, v.z));
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
@@ -92,8 +94,7 @@ ModelBox model_box(const objects::ObjectModel& model, const Mesh& mesh, const Ro
   box.extents = hi - lo;
   Eigen::Vector3d centre = (lo + hi) / 2;
   // The volume's third axis is the support plane's normal (the discovered box's): up, in the
-  // model's frame.
-  // Fitted in slices: a model whose object stands a few degrees off the volume's axis (E's
+  // model's frame. Fitted in slices: a model whose object stands a few degrees off the volume's axis (E's
   // estimate of its turn is a little off, and what it fused follows) has its section's centre
   // shift by millimetres over the band's height, which one circle for the whole band takes
   // for noise (the default scene's figure: 1.7 mm rms over the band, 1.0 in the world's).
@@ -101,9 +102,8 @@ ModelBox model_box(const objects::ObjectModel& model, const Mesh& mesh, const Ro
   std::vector<std::vector<SectionPoint>> slices(static_cast<std::size_t>(rule.slices));
   const double z0 = lo.z() + rule.band_low * box.extents.z();
   const double slice = (rule.band_high - rule.band_low) * box.extents.z() / rule.slices;
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const auto& v = mesh.positions[i];
-    const Eigen::Vector3d p = volume_from_object * Eigen::Vector3d(v.x, v.y, v.z);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Eigen::Vector3d& p = vertices[i];
     const double k = std::floor((p.z() - z0) / slice);
     if (!(k >= 0 && k < rule.slices)) continue;
     const Eigen::Vector3d n = volume_from_object.linear() * normals[i].normalized();

@@ -7,8 +7,8 @@
 // towards the camera (the default scene's figure: 7.7 mm). A grasp of a round object that far
 // off its axis closes on its flank, and the figure slid out of the fingers as the arm lifted
 // it (4 mm off it was held). So the cross-sections of the mesh's middle height are fitted with
-// circles, and where they are ones (the points close to it, their normals pointing away from its
-// centre), the box is centred on its axis, 2 r wide both ways, and the planner told the
+// circles, and where most slices are round (their points close to the circle, their normals
+// pointing away from its centre), the box is centred on its axis, 2 r wide both ways, and the planner told the
 // object is round.
 #pragma once
 
@@ -36,8 +36,8 @@ struct RoundnessRule {
   int slices = 3;
   std::size_t min_points = 30;                // per slice
   // Of the points' distances to the circle: the mesh's own noise is a millimetre or so (the
-  // default scene's figure 1.1 mm, 5 % of its radius; its button 0.4 mm); two sides of a box
-  // fit a circle with an rms of a tenth of its radius or more, whatever their lengths.
+  // default scene's figure 1.1 mm, 5 % of its radius; its button 0.4 mm). Two sides of a box
+  // can fit a circle to 5.5 % of its radius: the normals below are what tell them apart.
   double max_rms_m = 0.002;
   double max_rms_share = 0.07;
   // The median angle between the section's surface normals and the directions from the axis:
