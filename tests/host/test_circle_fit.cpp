@@ -23,7 +23,7 @@ TEST(CircleFit, AnArcOfACylinderGivesBackItsCentreAndRadius) {
     const double arc = (120 + 210 * u(rng)) * std::numbers::pi / 180, start = 2 * std::numbers::pi * u(rng);
     std::vector<Eigen::Vector2d> points;
     for (int i = 0; i < 200; ++i) {
-      const double a = start + arc * u(rng);
+      const double a = start + arc * (i + u(rng)) / 200;  // spread as a mesh's vertices are
       points.push_back(centre + (radius + noise(rng)) * Eigen::Vector2d(std::cos(a), std::sin(a)));
     }
     const auto c = fit_circle(points);
