@@ -136,6 +136,11 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
     if (const auto e = surface_error(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object)) {
       j["surface_error_mm"] = e->mean_mm;
       j["surface_error_p90_mm"] = e->p90_mm;
+      const SurfaceCoverage c = surface_coverage(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object);
+      j["surface_coverage"] = {{"all", c.all},
+                               {"least_side", c.least_side()},
+                               {"sides_east_north_west_south", c.sides},
+                               {"top", c.top}};
     }
     if (const auto e = surface_error(mesh, sim_from_slam * model.world_from_object(), scene.objects[o], truth[o])) {
       j["tracked_surface_error_mm"] = e->mean_mm;
