@@ -132,10 +132,16 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
     report.tracked = true;
   } else {
     // From a guess (the hand's kinematics) E needs no coarse level: the carried object shows few
-    // pixels past the fingers, and at level 2 they fell under min_inliers on most frames.
-    report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera, visible,
-                                   found ? config_.reacquired_motion_scale : 1.0, guess ? 1 : 2);
+    // pixels past the fingers, and at level 2 they fell under min_inliers on most frames. The
+    // guess guides E: where E cannot confirm a pose (the sides the hand turns into view, which
+    // the model has not seen) the frame is fused where the hand holds the object.
+    report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera,
+                                   {.fuse = visible,
+                                    .motion_scale = found ? config_.reacquired_motion_scale : 1.0,
+                                    .coarsest_level = guess ? 1 : 2,
+                                    .guided = guess != nullptr});
   }
+  frames_at_guess_ += report.at_prediction;
   spdlog::debug("object learner: silhouette {} px, object {} px, tracked {} ({:.0f} % inliers) {}",
                 predicted_pixels, report.pixels, report.tracked, 100 * report.inlier_share, report.failure);
   (report.tracked ? frames_tracked_ : frames_lost_) += 1;

@@ -4,7 +4,8 @@
 // it is tracked and fused: the model's predicted silhouette, inflated by what the object can
 // move in a frame, bounds its pixels; the support plane and the robot's links are cut away.
 // Until motion verification sees it move the object is fused where it stands, without E; while
-// a hand carries it, E starts where the hand took it.
+// a hand carries it, E starts where the hand's kinematics put it, and where E cannot confirm a
+// pose the object is tracked and fused there (a guided track, TrackOptions::guided).
 #pragma once
 
 #include <cstdint>
@@ -69,7 +70,8 @@ class ObjectLearner {
   // empty); `moved` (255 = the scene changed there, Gamma's motion; may be empty) tells when
   // the object starts to move (until then it is fused where it stands, without E) and is where
   // a lost object is looked for. `guess`: where the object is predicted to be (the hand that
-  // carries it, GraspFollower): E starts there, and a lost object is not searched for.
+  // carries it, GraspFollower): E starts there and is guided by it (TrackOptions::guided),
+  // and a lost object is not searched for.
   ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                             const cv::Mat1b& moved = {}, const Pose* guess = nullptr);
 
@@ -77,6 +79,8 @@ class ObjectLearner {
   int frames_tracked() const noexcept { return frames_tracked_; }
   int reacquisitions() const noexcept { return reacquisitions_; }
   int frames_lost() const noexcept { return frames_lost_; }
+  // Tracked frames whose pose is the guess, not E's (E failed or strayed from it).
+  int frames_at_guess() const noexcept { return frames_at_guess_; }
   const cv::Mat1b& last_mask() const noexcept { return last_mask_; }  // 255 = the object's pixels
   // Why frames were lost, and how often (the failure's text with its digits as '#').
   const std::map<std::string, int>& lost_reasons() const noexcept { return lost_reasons_; }
@@ -106,7 +110,7 @@ class ObjectLearner {
   // Whether the object is still at rest (no motion in `moved` within the inflated silhouette);
   // false for good once it was not, and whenever `moved` is empty (nothing says so).
   bool still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b& moved);
-  int frames_tracked_ = 0, frames_lost_ = 0, lost_streak_ = 0, reacquisitions_ = 0;
+  int frames_tracked_ = 0, frames_lost_ = 0, lost_streak_ = 0, reacquisitions_ = 0, frames_at_guess_ = 0;
   Pose last_tracked_ = Pose::Identity();  // T_wi when the object was last tracked (or seeded)
   std::map<std::string, int> lost_reasons_;
 };

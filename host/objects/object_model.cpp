@@ -199,41 +199,50 @@ ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Ima
   return report;
 }
 
+std::string ObjectModel::implausible(const TrackResult& r, double inlier_share, const Pose& world_from_object,
+                                     const TrackOptions& options) const {
+  if (!r.ok) return r.failure;
+  if (inlier_share < config_.min_inlier_share) {
+    return fmt::format("only {:.0f} % of the object's pixels are inliers", 100 * inlier_share);
+  }
+  const Pose motion = world_from_object * world_from_object_.inverse();  // in the world
+  // About the object's centre, not the world's origin.
+  const double moved = (motion * centre() - centre()).norm();
+  const double turned = rotation_degrees(motion);
+  if (options.guided && (moved > config_.guide_max_translation || turned > config_.guide_max_rotation_deg)) {
+    return fmt::format("E strayed {:.1f} mm / {:.1f} deg from the guide", 1000 * moved, turned);
+  }
+  if (moved > options.motion_scale * config_.max_translation || turned > options.motion_scale * config_.max_rotation_deg) {
+    return fmt::format("implausible object motion of {:.3f} m / {:.1f} deg", moved, turned);
+  }
+  return {};
+}
+
+Eigen::Vector3d ObjectModel::centre() const {
+  return world_from_object_ * (volume_.config().world_from_volume * Eigen::Vector3d::Constant(volume_.config().side / 2));
+}
+
 ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                                              const cv::Mat1b& mask, const Pose& world_from_camera, bool fuse,
-                                              double motion_scale, int coarsest_level) {
+                                              const cv::Mat1b& mask, const Pose& world_from_camera,
+                                              const TrackOptions& options) {
   if (!predicted_) throw std::logic_error("ObjectModel::track_and_fuse needs predict() at the frame's pose first");
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
   // The camera stands still in the world; the object moves: E estimates the camera in the
   // object's frame, from the prediction (where the object was in the last frame).
   const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), predicted_object_from_camera_,
-                                       predicted_object_from_camera_, coarsest_level);
+                                       predicted_object_from_camera_, options.coarsest_level);
   report.gpu_ms += r.gpu_ms;
   report.inlier_share = r.inliers / report.pixels;
-  if (!r.ok) {
-    report.failure = r.failure;
-    return report;
-  }
-  if (report.inlier_share < config_.min_inlier_share) {
-    report.failure = fmt::format("only {:.0f} % of the object's pixels are inliers", 100 * report.inlier_share);
-    return report;
-  }
-  const Pose world_from_object = orthonormalized(world_from_camera * r.world_from_live.inverse());
-  const Pose motion = world_from_object * world_from_object_.inverse();  // in the world
-  // About the object's centre (its volume's middle), not the world's origin.
-  const Eigen::Vector3d centre = world_from_object_ * (volume_.config().world_from_volume *
-                                                       Eigen::Vector3d::Constant(volume_.config().side / 2));
-  const double moved = (motion * centre - centre).norm();
-  const double turned = rotation_degrees(motion);
-  if (moved > motion_scale * config_.max_translation || turned > motion_scale * config_.max_rotation_deg) {
-    report.failure = fmt::format("implausible object motion of {:.3f} m / {:.1f} deg", moved, turned);
-    return report;
-  }
+  const Pose estimate = orthonormalized(world_from_camera * r.world_from_live.inverse());
+  report.failure = implausible(r, report.inlier_share, estimate, options);
+  if (!report.failure.empty() && !options.guided) return report;
   report.tracked = true;
-  world_from_object_ = world_from_object;
-  if (fuse) {
-    record_fusion(r.world_from_live);
+  report.at_prediction = !report.failure.empty();
+  if (!report.at_prediction) world_from_object_ = estimate;
+  const Pose object_from_camera = world_from_object_.inverse() * world_from_camera;
+  if (options.fuse) {
+    record_fusion(object_from_camera);
     report.gpu_ms += device_ms(stream_);
     report.fused = true;
   }

@@ -50,6 +50,11 @@ struct ObjectModelConfig {
   // of the object swings the camera by its distance times the angle: it is off for objects.
   double max_translation = 0.05;     // metres: 1 m/s at 20 Hz
   double max_rotation_deg = 20;
+  // A guided track (TrackOptions::guided) takes E's estimate only within this of the
+  // prediction (the hand's kinematics): an estimate further off came from surface the model
+  // has not seen, or from the fingers.
+  double guide_max_translation = 0.006;
+  double guide_max_rotation_deg = 4;
   // Pixels around the projected volume in the window the object is processed in (its mask is
   // the predicted silhouette inflated by the learner, which stays inside the volume's outline).
   int window_margin_px = 16;
@@ -71,10 +76,25 @@ struct ObjectModelConfig {
 struct ObjectFrameReport {
   bool tracked = false;
   bool fused = false;
-  std::string failure;  // why not tracked (or not fused)
+  // A guided track whose pose is the prediction: E failed or strayed (`failure` says why).
+  bool at_prediction = false;
+  std::string failure;  // why not tracked (or not fused; or why E's estimate was not taken)
   int pixels = 0;       // masked pixels of the frame
   double inlier_share = 0;
   double gpu_ms = 0;    // preprocess + track + integrate of this frame (device time)
+};
+
+struct TrackOptions {
+  bool fuse = true;           // F at the tracked pose
+  double motion_scale = 1.0;  // widens the plausible motion (see track_and_fuse)
+  int coarsest_level = 2;     // IcpTracker::track's
+  // The prediction (T_wi as place() set it before predict()) is known on its own: the hand's
+  // kinematics while it carries the object. E's estimate is taken where it passes (the
+  // unguided rules, and within config.guide_max_* of the prediction); where E fails or strays
+  // the frame is tracked and fused at the prediction. A carried object turns sides into view
+  // that the model has not seen, partly behind the fingers: E cannot confirm a pose on
+  // surface it does not have, and without this those sides were never learned.
+  bool guided = false;
 };
 
 class ObjectModel {
@@ -100,12 +120,12 @@ class ObjectModel {
   ObjectFrameReport fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
                          const cv::Mat1b& mask, const Pose& world_from_camera);
   // E against the last predict() (which must have been at this camera pose), then, when
-  // `fuse`, F at the tracked pose; T_wi follows the estimate. A failed track fuses nothing and
-  // keeps T_wi. `motion_scale` widens the plausible motion (after a re-acquisition the object
-  // may have turned far while it was hidden); `coarsest_level`: IcpTracker::track's.
+  // options.fuse, F at the tracked pose; T_wi follows the estimate. A failed track fuses
+  // nothing and keeps T_wi (unless options.guided). options.motion_scale widens the plausible
+  // motion (after a re-acquisition the object may have turned far while it was hidden).
   ObjectFrameReport track_and_fuse(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,
-                                   const cv::Mat1b& mask, const Pose& world_from_camera, bool fuse = true,
-                                   double motion_scale = 1.0, int coarsest_level = 2);
+                                   const cv::Mat1b& mask, const Pose& world_from_camera,
+                                   const TrackOptions& options = {});
 
   const Pose& world_from_object() const noexcept { return world_from_object_; }
   // The image window of the last predict() or fuse() (empty: the volume is out of view).
@@ -125,6 +145,11 @@ class ObjectModel {
   PixelWindow volume_window(const Pose& object_from_camera) const;
   void use_window(const PixelWindow& window);
   void record_fusion(const Pose& object_from_camera);
+  // The middle of the model's volume in the world, at T_wi.
+  Eigen::Vector3d centre() const;
+  // Why E's estimate (`world_from_object`) is not a pose of the object; empty: it is.
+  std::string implausible(const TrackResult& r, double inlier_share, const Pose& world_from_object,
+                          const TrackOptions& options) const;
 
   engine::Context& context_;
   ObjectModelConfig config_;

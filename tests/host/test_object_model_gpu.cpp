@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -15,6 +16,7 @@
 #include "host/objects/object_learner.h"
 #include "host/objects/object_pixels.h"
 #include "host/pipeline/model_box.h"
+#include "host/pipeline/model_error.h"
 #include "robot/sim/shape_sdf.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/random.h"
@@ -179,12 +181,25 @@ Pose still_camera(const Pose& box) {
   return look_at(box.translation() + Eigen::Vector3d(0.1, -0.7, 0.5), box.translation());
 }
 
+// A box at a fresh random start and a learner seeded with four views of it (how the learner
+// tests begin).
+struct SeededBox {
+  std::mt19937 rng;
+  std::uniform_real_distribution<double> u{-1, 1};
+  Pose start;
+  std::unique_ptr<objects::ObjectLearner> learner;
+};
+
+SeededBox seeded_box(engine::Context& context) {
+  SeededBox b{std::mt19937(test::fresh_seed())};
+  b.start = random_start(b.rng);
+  b.learner = std::make_unique<objects::ObjectLearner>(context, kK, discovered_box(b.start), kTable);
+  seed_views(*b.learner, b.start);
+  return b;
+}
+
 TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
-  std::mt19937 rng(test::fresh_seed());
-  std::uniform_real_distribution<double> u(-1, 1);
-  const Pose start = random_start(rng);
-  objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
-  seed_views(learner, start);
+  auto [rng, u, start, learner] = seeded_box(context());
 
   // Push: the box slides up to 3 cm and turns up to 8 degrees over 12 frames; the camera stands still.
   const Pose camera = still_camera(start);
@@ -197,18 +212,18 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
     truth = box_pose(start.translation().x() + a * slide.x(), start.translation().y() + a * slide.y(), 0);
     truth.linear() = Eigen::AngleAxisd(a * turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.linear();
     const Frame f = render(camera, truth);
-    const auto report = learner.observe({&f.depth, &f.rgba, camera}, {});
+    const auto report = learner->observe({&f.depth, &f.rgba, camera}, {});
     EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
   }
-  EXPECT_EQ(learner.frames_tracked(), steps);
+  EXPECT_EQ(learner->frames_tracked(), steps);
   // T_wi is the box's motion since the model's frame was set (truth * start^-1): the box's
   // corners where T_wi puts them must be within 1.5 voxels (3 mm) of the truth; seen runs
   // end at 0.8-2.1 mm. (In angle that is a degree or so: a 9 cm box turned by 0.6 degrees
   // moves its corners by half a millimetre, below the depth's millimetre steps.)
-  const Pose estimate = learner.model().world_from_object();
+  const Pose estimate = learner->model().world_from_object();
   EXPECT_LT(corner_error(estimate, start, truth), 0.003) << "the farthest corner, m";
 
-  const Mesh mesh = learner.model().mesh();
+  const Mesh mesh = learner->model().mesh();
   ASSERT_GT(mesh.vertex_count(), 500u);
   double sum = 0;
   for (const auto& v : mesh.positions) {
@@ -219,7 +234,7 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
 
   // The model's box, what a grasp after the push is planned on: where the box went, and its
   // size - not discovery's (1 cm off, 2 cm too large).
-  const ModelBox box = model_box(learner.model(), mesh);
+  const ModelBox box = model_box(learner->model(), mesh);
   const Eigen::Vector3d off = truth.inverse() * box.world_from_box.translation();
   const Eigen::Vector3d size_error = box.extents - kBoxSize;
   std::printf("[ measure  ] model box: centre %.1f, %.1f, %.1f mm off; extents off by %.1f, %.1f, %.1f mm\n", off.x() * 1e3,
@@ -234,21 +249,17 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
 // was). Once motion reaches it, it is tracked from then on, also on frames whose motion mask
 // happens to be empty around it (a slide after that is followed, not missed).
 TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt) {
-  std::mt19937 rng(test::fresh_seed());
-  std::uniform_real_distribution<double> u(-1, 1);
-  const Pose start = random_start(rng);
-  objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
-  seed_views(learner, start);
+  auto [rng, u, start, learner] = seeded_box(context());
   const Pose camera = still_camera(start);
   const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0}), moving(kK.height, kK.width, std::uint8_t{255});
   const Frame at_rest = render(camera, start);
-  const int fused_before = learner.model().frames_fused();
+  const int fused_before = learner->model().frames_fused();
   for (int i = 0; i < 4; ++i) {
-    const auto report = learner.observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
+    const auto report = learner->observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
     EXPECT_TRUE(report.tracked && report.fused) << report.failure;
   }
-  EXPECT_EQ(learner.model().frames_fused(), fused_before + 4);
-  EXPECT_TRUE(learner.model().world_from_object().isApprox(Pose::Identity(), 1e-12)) << "E ran on a still object";
+  EXPECT_EQ(learner->model().frames_fused(), fused_before + 4);
+  EXPECT_TRUE(learner->model().world_from_object().isApprox(Pose::Identity(), 1e-12)) << "E ran on a still object";
 
   // Pushed 2 cm over 8 frames, the motion mask showing it only on the first half.
   const Eigen::Vector3d slide(0.02 * u(rng), 0.02 * u(rng), 0);
@@ -258,10 +269,10 @@ TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt
     truth = box_pose(start.translation().x() + s / 8.0 * push.x(), start.translation().y() + s / 8.0 * push.y(), 0);
     truth.linear() = start.linear();
     const Frame f = render(camera, truth);
-    const auto report = learner.observe({&f.depth, &f.rgba, camera}, {}, s <= 4 ? moving : still);
+    const auto report = learner->observe({&f.depth, &f.rgba, camera}, {}, s <= 4 ? moving : still);
     EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
   }
-  EXPECT_LT(corner_error(learner.model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
+  EXPECT_LT(corner_error(learner->model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
 }
 
 // A grid of vertices p(i, j), i along, j up, triangulated (for model_box: its normals).
@@ -337,11 +348,7 @@ TEST_F(ObjectModelGpu, AModelBoxOfARoundObjectIsCentredOnItsAxis) {
 // hand is gone the box is outside its old silhouette's margin. The learner finds it among the
 // pixels that moved, re-acquires it and tracks on.
 TEST_F(ObjectModelGpu, ReacquiresABoxPushedAwayUnderTheHand) {
-  std::mt19937 rng(test::fresh_seed());
-  std::uniform_real_distribution<double> u(-1, 1);
-  const Pose start = random_start(rng);
-  objects::ObjectLearner learner(context(), kK, discovered_box(start), kTable);
-  seed_views(learner, start);
+  auto [rng, u, start, learner] = seeded_box(context());
   const Pose camera = still_camera(start);
   // The hand arrives: with half of the box hidden the frame is tracked but not fused.
   {
@@ -356,15 +363,15 @@ TEST_F(ObjectModelGpu, ReacquiresABoxPushedAwayUnderTheHand) {
     for (int y = 0; y < kK.height; ++y) {
       for (int x = 0; x < box.x + box.width / 2; ++x) half.at(x, y) = 1;
     }
-    const int fused = learner.model().frames_fused();
-    const auto report = learner.observe({&f.depth, &f.rgba, camera}, half);
+    const int fused = learner->model().frames_fused();
+    const auto report = learner->observe({&f.depth, &f.rgba, camera}, half);
     EXPECT_FALSE(report.fused);
-    EXPECT_EQ(learner.model().frames_fused(), fused);
+    EXPECT_EQ(learner->model().frames_fused(), fused);
   }
   const Image<std::uint32_t> all_robot(kK.width, kK.height, 1u);
   for (int s = 0; s < 3; ++s) {
     const Frame hidden = render(camera, start);
-    EXPECT_FALSE(learner.observe({&hidden.depth, &hidden.rgba, camera}, all_robot).tracked);
+    EXPECT_FALSE(learner->observe({&hidden.depth, &hidden.rgba, camera}, all_robot).tracked);
   }
   const double angle = std::numbers::pi * u(rng);
   const double distance = 0.07 + 0.01 * u(rng);
@@ -382,11 +389,72 @@ TEST_F(ObjectModelGpu, ReacquiresABoxPushedAwayUnderTheHand) {
         if (std::abs(f.depth.at(x, y) - before.depth.at(x, y)) > 10) moved(y, x) = 255;
       }
     }
-    const auto report = learner.observe({&f.depth, &f.rgba, camera}, {}, moved);
+    const auto report = learner->observe({&f.depth, &f.rgba, camera}, {}, moved);
     EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
   }
-  EXPECT_EQ(learner.reacquisitions(), 1);
-  EXPECT_LT(corner_error(learner.model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
+  EXPECT_EQ(learner->reacquisitions(), 1);
+  EXPECT_LT(corner_error(learner->model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
+}
+
+// A hand lifts the box 15 cm and turns it through 340 degrees in front of a camera level with
+// it, a finger hiding a band of it; a quarter of the way round the box slips 2 mm and a
+// degree in the grip. Each frame's guess is the hand's motion applied to where the model put
+// the box the frame before (as GraspFollower makes it). Every frame is tracked (where E cannot
+// confirm a pose on surface the model does not have, the box is where the hand holds it), and
+// the sides the seeds never saw are learned.
+TEST_F(ObjectModelGpu, ACarriedObjectIsLearnedFromAllSidesWhereTheHandHoldsIt) {
+  auto [rng, u, start, learner] = seeded_box(context());
+  // The model's mesh is in the object's frame, which is the world where the box started.
+  const auto coverage = [&] { return surface_coverage(learner->model().mesh(), Pose::Identity(), box_object(), start); };
+  const SurfaceCoverage seeded = coverage();
+  EXPECT_LT(seeded.least_side(), 0.5) << "the seeds saw all sides of the box";
+
+  const Eigen::Vector3d held = start.translation() + Eigen::Vector3d(0, 0, 0.15);
+  const Pose camera = look_at(held + Eigen::Vector3d(0.05, -0.6, 0.2), held);
+  Image<std::uint32_t> finger(kK.width, kK.height, 0u);  // 2 cm wide at 0.6 m, down the middle
+  for (int y = 0; y < kK.height; ++y) {
+    for (int x = 312; x < 328; ++x) finger.at(x, y) = 1;
+  }
+  // The hand's motion since the box stood at `start`, and the slip (in the hand) after it.
+  const auto hand = [&](double turn) {
+    return Pose(Eigen::Translation3d(held) * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) *
+                Eigen::Translation3d(-start.translation()));
+  };
+  // About the box's centre: turned by `degrees` about a random axis, then moved by `metres`.
+  const auto nudge = [&](double degrees, double metres) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Eigen::Vector3d step = metres * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    return Pose(Eigen::Translation3d(start.translation() + step) * Eigen::AngleAxisd(degrees * std::numbers::pi / 180, axis) *
+                Eigen::Translation3d(-start.translation()));
+  };
+  const Pose slip = nudge(1, 0.002);
+  const cv::Mat1b moving(kK.height, kK.width, std::uint8_t{255});
+  const int steps = 48;
+  Pose truth = start, last_hand = Pose::Identity();
+  int fused = 0;
+  for (int s = 1; s <= steps; ++s) {
+    const Pose now = hand(2 * std::numbers::pi * 340 / 360 * s / steps);
+    truth = now * (s > steps / 4 ? slip : Pose::Identity()) * start;
+    const Pose guess = now * last_hand.inverse() * learner->model().world_from_object();
+    last_hand = now;
+    const Frame f = render(camera, truth);
+    const auto report = learner->observe({&f.depth, &f.rgba, camera}, finger, moving, &guess);
+    EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
+    fused += report.fused;
+  }
+  const SurfaceCoverage carried = coverage();
+  const auto error = surface_error(learner->model().mesh(), Pose::Identity(), box_object(), start);
+  std::printf("[ measure  ] least side covered %.2f seeded, %.2f carried; %d of %d frames fused, %d at the hand's pose; "
+              "surface error %.2f mm; end %.2f mm off\n",
+              seeded.least_side(), carried.least_side(), fused, steps, learner->frames_at_guess(), error->mean_mm,
+              1000 * corner_error(learner->model().world_from_object(), start, truth));
+  // Seen runs: 32-36 frames fused (most of the rest are under min_visible_share, the finger
+  // hiding too much of the predicted silhouette), 0-1 at the hand's pose; the least covered
+  // side 0.79-0.89 (0.00-0.03 seeded); 1.48-1.63 mm; the corners 2.0-4.4 mm off at the end.
+  EXPECT_GE(fused, 28);
+  EXPECT_GT(carried.least_side(), 0.7);
+  EXPECT_LT(error->mean_mm, 1.8);
+  EXPECT_LT(corner_error(learner->model().world_from_object(), start, truth), 0.005) << "the farthest corner, m";
 }
 
 }  // namespace
