@@ -1,9 +1,9 @@
 // While an arm carries a grasped object, the object moves with the hand: the hand's kinematics
 // predict where it is on each frame, held in the fingers as it was when the carrying began, and
-// as each frame's guided track (TrackOptions::guided) put it since. Without it the object's model lost
-// the figure as the arm lifted it - the arm moves it a few centimetres a frame, beyond the
-// silhouette's margin, and the hand hides half of it - and learned nothing of the sides the
-// turns showed.
+// as each frame's guided track (TrackOptions::guided) put it since. Without it the object's
+// model lost the figure as the arm lifted it - the arm moves it a few centimetres a frame,
+// beyond the silhouette's margin, and the hand hides half of it - and learned nothing of the
+// sides the turns showed.
 #pragma once
 
 #include <optional>

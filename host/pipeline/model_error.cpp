@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <unordered_map>
 #include <vector>
 
@@ -114,7 +115,7 @@ SurfaceCoverage surface_coverage(const Mesh& mesh, const Pose& sim_from_mesh, co
         std::size_t side = 4;
         if (normal.z() <= sin45) {
           const double azimuth = std::atan2(normal.y(), normal.x());  // -pi..pi, east at 0
-          side = static_cast<std::size_t>(std::lround(azimuth / (M_PI / 2)) + 4) % 4;
+          side = static_cast<std::size_t>(std::lround(azimuth / (std::numbers::pi / 2)) + 4) % 4;
         }
         n[side] += 1;
         covered[side] += vertices.any_within(p, radius);
