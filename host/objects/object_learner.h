@@ -75,6 +75,13 @@ class ObjectLearner {
   ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                             const cv::Mat1b& moved = {}, const Pose* guess = nullptr);
 
+  // The object stands still again (its manipulation ended and the scene settled; the next
+  // one begins): until Gamma's motion next reaches it, it is fused where it stands, without E.
+  // Tracked while the arm approached for the grasp, the default scene's figure drifted: its
+  // predicted silhouette grew from 955 to 1040 pixels against 715 object pixels, and the carry
+  // began 8 degrees off.
+  void come_to_rest() noexcept { at_rest_ = true; }
+
   const ObjectModel& model() const noexcept { return model_; }
   int frames_tracked() const noexcept { return frames_tracked_; }
   int reacquisitions() const noexcept { return reacquisitions_; }

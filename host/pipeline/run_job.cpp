@@ -458,6 +458,7 @@ void run_loop(const RunOptions& o) {
                               estimates[i].name, on, now.T_world_object.translation().x(),
                               now.T_world_object.translation().y(), now.T_world_object.translation().z(), now.extents.x(),
                               now.extents.y(), now.extents.z()));
+    l.learner->come_to_rest();  // the poke's motion is over: the figure stands until the fingers move it
     session.manipulate(now, others_than(i), RunSession::Manipulation::grasp);
     const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {

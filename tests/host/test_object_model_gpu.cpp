@@ -247,7 +247,8 @@ TEST_F(ObjectModelGpu, FollowsAPushedBoxAndItsSurfaceLiesOnTheBox) {
 // Until motion verification sees the scene change around it, the object stands where its
 // model's frame was set: each frame is fused there, E does not run (T_wi stays exactly as it
 // was). Once motion reaches it, it is tracked from then on, also on frames whose motion mask
-// happens to be empty around it (a slide after that is followed, not missed).
+// happens to be empty around it (a slide after that is followed, not missed) - until the
+// manipulation ends and the object comes to rest again.
 TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt) {
   auto [rng, u, start, learner] = seeded_box(context());
   const Pose camera = still_camera(start);
@@ -273,6 +274,17 @@ TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt
     EXPECT_TRUE(report.tracked) << "frame " << s << ": " << report.failure;
   }
   EXPECT_LT(corner_error(learner->model().world_from_object(), start, truth), 0.003) << "the farthest corner, m";
+
+  // The push ended; the next manipulation begins with the box at rest again: no E until
+  // motion reaches it once more.
+  learner->come_to_rest();
+  const Pose settled = learner->model().world_from_object();
+  const Frame f = render(camera, truth);
+  for (int i = 0; i < 3; ++i) {
+    const auto report = learner->observe({&f.depth, &f.rgba, camera}, {}, still);
+    EXPECT_TRUE(report.tracked && report.fused) << report.failure;
+  }
+  EXPECT_TRUE(learner->model().world_from_object().isApprox(settled, 1e-12)) << "E ran on a box at rest again";
 }
 
 // A grid of vertices p(i, j), i along, j up, triangulated (for model_box: its normals).
