@@ -207,7 +207,8 @@ std::string ObjectModel::implausible(const TrackResult& r, double inlier_share, 
   }
   const Pose motion = world_from_object * world_from_object_.inverse();  // in the world
   // About the object's centre, not the world's origin.
-  const double moved = (motion * centre() - centre()).norm();
+  const Eigen::Vector3d c = centre();
+  const double moved = (motion * c - c).norm();
   const double turned = rotation_degrees(motion);
   if (options.guided && (moved > config_.guide_max_translation || turned > config_.guide_max_rotation_deg)) {
     return fmt::format("E strayed {:.1f} mm / {:.1f} deg from the guide", 1000 * moved, turned);

@@ -94,10 +94,11 @@ ModelBox model_box(const objects::ObjectModel& model, const Mesh& mesh, const Ro
   box.extents = hi - lo;
   Eigen::Vector3d centre = (lo + hi) / 2;
   // The volume's third axis is the support plane's normal (the discovered box's): up, in the
-  // model's frame. Fitted in slices: a model whose object stands a few degrees off the volume's axis (E's
-  // estimate of its turn is a little off, and what it fused follows) has its section's centre
-  // shift by millimetres over the band's height, which one circle for the whole band takes
-  // for noise (the default scene's figure: 1.7 mm rms over the band, 1.0 in the world's).
+  // model's frame. Fitted in slices: a model whose object stands a few degrees off the
+  // volume's axis (E's estimate of its turn is a little off, and what it fused follows) has its
+  // section's centre shift by millimetres over the band's height, which one circle for the
+  // whole band takes for noise (the default scene's figure: 1.7 mm rms over the band, 1.0 in
+  // the world's).
   const std::vector<Eigen::Vector3d> normals = vertex_normals(mesh);
   std::vector<std::vector<SectionPoint>> slices(static_cast<std::size_t>(rule.slices));
   const double z0 = lo.z() + rule.band_low * box.extents.z();

@@ -8,8 +8,8 @@
 // off its axis closes on its flank, and the figure slid out of the fingers as the arm lifted
 // it (4 mm off it was held). So the cross-sections of the mesh's middle height are fitted with
 // circles, and where most slices are round (their points close to the circle, their normals
-// pointing away from its centre), the box is centred on its axis, 2 r wide both ways, and the planner told the
-// object is round.
+// pointing away from its centre), the box is centred on its axis, 2 r wide both ways, and the
+// planner told the object is round.
 #pragma once
 
 #include <string>
