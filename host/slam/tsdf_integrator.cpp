@@ -21,7 +21,7 @@ std::uint64_t tile_count(const Intrinsics& k) {
 TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
     : capacity_(intrinsics),
       intrinsics_(intrinsics),
-      tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
+      tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
@@ -39,10 +39,12 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   auto push = make_view_push(volume, intrinsics_, world_from_camera, range);
   push.flags = mask ? (use == MaskUse::heal ? 3u : 1u) : 0u;
   const auto& list = volume.brick_list();
+  // Without a mask any buffer may stand in for it: neither shader reads it (flags bit 0).
+  const engine::Buffer& pixel_mask = mask ? *mask : depth;
   s.time("integrate_cull", [&] {
     const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
     const auto tiles_y = static_cast<std::uint32_t>((intrinsics_.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
-    s.dispatch_2d(tiles_, {depth, normal, tile_buffer_}, push, tiles_x, tiles_y);
+    s.dispatch_2d(tiles_, {depth, normal, tile_buffer_, pixel_mask}, push, tiles_x, tiles_y);
     s.fill(list, 0u, 0, 16);
     s.barrier();
     s.dispatch(cull_, {tile_buffer_, list, volume.brick_flags()}, push, engine::groups_for_count(volume.bricks(), 64));
@@ -51,8 +53,7 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
     s.barrier();
   });
   s.time("integrate", [&] {
-    // Without a mask any buffer may stand in for it: the shader does not read it (flags bit 0).
-    s.dispatch_indirect(integrate_, {depth, rgba, mask ? *mask : depth, list, normal, volume.brick_flags()}, push,
+    s.dispatch_indirect(integrate_, {depth, rgba, pixel_mask, list, normal, volume.brick_flags()}, push,
                         list, 4);
     s.barrier();
   });

@@ -4,6 +4,10 @@
 // depth difference into a signed distance with (see integrate.comp): the band behind a surface
 // that fusion updates is mu / that factor deep, 1-2 mu on surfaces facing the camera and 5 mu
 // only where they are seen at a grazing angle. (0, 0, 1) when the tile has no valid depth.
+// With a mask (flags bit 0) a pixel counts only within one pixel of a pixel the mask lets
+// through: integrate.comp gates a voxel by its nearest pixel and interpolates depth from the
+// 2x2 cell around its projection, so a tile of masked-out pixels updates nothing and its depth
+// must not keep bricks (an object's mask or a moved region is a small part of the frame).
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_push.h"
@@ -12,6 +16,20 @@ layout(push_constant) uniform PushBlock { TsdfViewPush p; };
 layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
 layout(std430, binding = 1) readonly buffer Normal { vec4 normal[]; };
 layout(std430, binding = 2) writeonly buffer Tiles { vec4 tiles[]; };
+layout(std430, binding = 3) readonly buffer Mask { uint mask[]; };
+
+// Whether fusion may read pixel (x, y): the mask lets it or a neighbour through.
+bool readable(uint x, uint y) {
+  if ((p.flags & 1u) == 0u) return true;
+  const uint x0 = max(x, 1u) - 1u, y0 = max(y, 1u) - 1u;
+  const uint x1 = min(x + 1u, p.image_size.x - 1u), y1 = min(y + 1u, p.image_size.y - 1u);
+  for (uint v = y0; v <= y1; ++v) {
+    for (uint u = x0; u <= x1; ++u) {
+      if (mask[v * p.image_size.x + u] != 0u) return true;
+    }
+  }
+  return false;
+}
 
 void main() {
   const uvec2 tile = gl_GlobalInvocationID.xy;
@@ -24,7 +42,7 @@ void main() {
     for (uint x = lo.x; x < hi.x; ++x) {
       const uint i = y * p.image_size.x + x;
       const float d = depth[i];
-      if (d > 0.0) {
+      if (d > 0.0 && readable(x, y)) {
         near = min(near, d);
         far = max(far, d);
         const vec4 n = normal[i];
