@@ -106,10 +106,17 @@ SpectralEmbedding nystrom_eigenvectors(const AffinityGraph& graph, const Nystrom
   // the normalised affinity of the sampled subgraph, whose top eigenvalue is 1 on every
   // component, and each unsampled node's row of B^T averages its sampled neighbours.
   std::vector<double> degree(at(n), 0.0);
-  for (int i = 0; i < m; ++i) degree[at(order[at(i)])] = graph.self_affinity;
   for (const AffinityEdge& e : graph.edges) {
     if (sampled[at(e.b)] != 0) degree[at(e.a)] += e.w;
     if (sampled[at(e.a)] != 0) degree[at(e.b)] += e.w;
+  }
+  // W_ii counts only for a sampled node with a sampled neighbour. Alone, its self-affinity
+  // would make it a component of A by itself, eigenvalue exactly 1 like a real region's, and
+  // take one of the k eigenvectors from the regions (seen: one isolated node of 131 turned a
+  // principal angle to 80 degrees, SLAMM_TEST_SEED=3673158317 in test_segmentation_units).
+  for (int i = 0; i < m; ++i) {
+    double& d = degree[at(order[at(i)])];
+    if (d > 0) d += graph.self_affinity;
   }
   // D^-1/2; a node without any sampled neighbour gets a zero row (k-means puts it anywhere,
   // the connected-pieces step of the caller joins it to a neighbour).
