@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -112,7 +113,8 @@ MovingRectangles moving_rectangles(std::mt19937& rng, int frames, int count, int
   return out;
 }
 
-std::vector<RectangleMatch> match_rectangles(const MovingRectangles& scene, const discovery::LabelVideo& labels) {
+std::vector<RectangleMatch> match_rectangles(const MovingRectangles& scene, const discovery::LabelVideo& labels,
+                                             int max_pieces, double piece_precision) {
   std::vector<RectangleMatch> out;
   const std::size_t frames = labels.size();
   std::map<int, long> segment_size;
@@ -128,20 +130,27 @@ std::vector<RectangleMatch> match_rectangles(const MovingRectangles& scene, cons
       for (int y = 0; y < roi.rows; ++y)
         for (int x = 0; x < roi.cols; ++x) ++overlap[roi(y, x)];
     }
+    std::vector<std::pair<long, int>> by_overlap;  // (pixels inside, id), largest first
+    for (const auto& [id, n] : overlap) by_overlap.emplace_back(n, id);
+    std::sort(by_overlap.begin(), by_overlap.end(), std::greater<>());
     RectangleMatch m;
-    long best = 0;
-    for (const auto& [id, n] : overlap)
-      if (n > best) {
-        best = n;
-        m.segment = id;
-      }
-    m.coverage = static_cast<double>(best) / static_cast<double>(area);
-    m.precision = static_cast<double>(best) / static_cast<double>(segment_size[m.segment]);
+    long covered = 0;
+    for (const auto& [n, id] : by_overlap) {
+      if (static_cast<int>(m.pieces.size()) == max_pieces) break;
+      const double precision = static_cast<double>(n) / static_cast<double>(segment_size[id]);
+      if (!m.pieces.empty() && precision < piece_precision) continue;
+      m.precision = m.pieces.empty() ? precision : std::min(m.precision, precision);
+      m.pieces.push_back(id);
+      covered += n;
+    }
+    m.segment = m.pieces.front();
+    m.coverage = static_cast<double>(covered) / static_cast<double>(area);
     m.worst_frame_coverage = 1;
     for (std::size_t t = 0; t < frames; ++t) {
       const cv::Mat1i roi = labels[t](track[t]);
-      const double c = static_cast<double>(cv::countNonZero(roi == m.segment)) / track[t].area();
-      m.worst_frame_coverage = std::min(m.worst_frame_coverage, c);
+      int inside = 0;
+      for (int piece : m.pieces) inside += cv::countNonZero(roi == piece);
+      m.worst_frame_coverage = std::min(m.worst_frame_coverage, static_cast<double>(inside) / track[t].area());
     }
     out.push_back(m);
   }

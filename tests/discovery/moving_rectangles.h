@@ -26,11 +26,16 @@ MovingRectangles moving_rectangles(std::mt19937& rng, int frames, int count = 3,
 // Per rectangle: the segment id covering most of its pixels over all frames, and the fractions
 // of the rectangle's pixels (all frames) it covers and of the segment's pixels inside the
 // rectangle; `worst_frame_coverage` is the lowest coverage by that id in any single frame, so
-// that a segment which does not span all frames fails.
+// that a segment which does not span all frames fails. With max_pieces > 1 the match may be a
+// union: the next-largest overlapping segments join it (at most max_pieces in all) when at least
+// `piece_precision` of each lies inside the rectangle; coverage and worst_frame_coverage are then
+// the union's, precision the lowest of its pieces'.
 struct RectangleMatch {
   int segment = -1;
+  std::vector<int> pieces;  // segment first
   double coverage = 0, precision = 0, worst_frame_coverage = 0;
 };
-std::vector<RectangleMatch> match_rectangles(const MovingRectangles& scene, const discovery::LabelVideo& labels);
+std::vector<RectangleMatch> match_rectangles(const MovingRectangles& scene, const discovery::LabelVideo& labels,
+                                             int max_pieces = 1, double piece_precision = 0.8);
 
 }  // namespace slamm::test

@@ -29,14 +29,16 @@ TEST(Gbh, OutputLevelAlignsWithMovingRectanglesInAllFrames) {
   // purpose: FH on the video volume splits a uniform rectangle into two interleaved pieces
   // about one run in 15 (their internal differences freeze before they meet), and the
   // histogram levels do not always rejoin them before the rectangle merges with the
-  // background (SLAMM_TEST_SEED=5002 and 5023 here; 3117697522 at 320x240 and 6 frames). So:
-  // a majority segment, inside the rectangle, in every frame.
+  // background (SLAMM_TEST_SEED=5002 and 5023 here; 3117697522 at 320x240 and 6 frames). On a
+  // scene this simple the output level may also be the over-segmentation itself (its count is
+  // the nearest to the target: SLAMM_TEST_SEED=3267298302, the largest piece 0.49). So: at
+  // most two segments, each inside the rectangle, that together cover it in every frame.
   std::set<int> used;
-  for (const test::RectangleMatch& m : test::match_rectangles(scene, labels)) {
-    EXPECT_GE(m.coverage, 0.5);
-    EXPECT_GE(m.worst_frame_coverage, 0.4) << "the segment must span every frame";
+  for (const test::RectangleMatch& m : test::match_rectangles(scene, labels, 2)) {
+    EXPECT_GE(m.coverage, 0.8);
+    EXPECT_GE(m.worst_frame_coverage, 0.7) << "the segments must span every frame";
     EXPECT_GE(m.precision, 0.8);
-    EXPECT_TRUE(used.insert(m.segment).second) << "two rectangles in one segment";
+    for (int piece : m.pieces) EXPECT_TRUE(used.insert(piece).second) << "two rectangles in one segment";
   }
 }
 
