@@ -6,6 +6,8 @@
 #include <limits>
 #include <optional>
 
+#include "tests/support/look_at.h"
+
 namespace slamm::test {
 namespace {
 
@@ -35,18 +37,6 @@ std::pair<int, double> hit_planes(const Eigen::Vector3d& o, const Eigen::Vector3
   const Eigen::Vector3d q = o + t_floor * d;
   const bool patch = std::abs(q.x()) <= 0.1 && q.y() >= 1.7 && q.y() <= 1.9;
   return {patch ? kFloorPatch : kFloor, t_floor};
-}
-
-Pose look_at(const Eigen::Vector3d& centre, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - centre).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);  // image down
-  Pose T = Pose::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.translation() = centre;
-  return T;
 }
 
 const cv::Vec3b kColours[] = {{0, 0, 0}, {60, 110, 160}, {0, 0, 200}, {90, 90, 90}, {200, 200, 200}, {240, 240, 240}};

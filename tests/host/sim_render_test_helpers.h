@@ -17,11 +17,13 @@
 #include "robot/kinematics/description.h"
 #include "robot/sim/scene.h"
 #include "robot/sim/scene_parser.h"
+#include "tests/support/look_at.h"
 
 namespace slamm::test_sim {
 
 using Eigen::Vector3d;
 using sim::Pose;
+using test::look_at;
 
 // The default scene's camera at a quarter of its resolution (160 x 120), so tests run in seconds
 // on lavapipe. Pixel centres keep their place: c' = (c + 0.5) / 4 - 0.5.
@@ -39,19 +41,6 @@ inline sim::Scene small_scene(sim::Scene scene = sim::default_scene(), int divis
 inline sim::DepthNoise no_noise() { return {}; }
 
 // T_world_camera at `eye` looking at `target`, image "up" towards world +z (as the scene mount).
-inline Pose look_at(const Vector3d& eye, const Vector3d& target) {
-  const Vector3d z = (target - eye).normalized();
-  Vector3d x = z.cross(Vector3d::UnitZ());
-  if (x.norm() < 1e-6) x = Vector3d::UnitY();
-  x.normalize();
-  Pose T = Pose::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 inline Pose random_rotation(std::mt19937& rng) {
   std::normal_distribution<double> g(0, 1);
   Pose T = Pose::Identity();

@@ -19,26 +19,18 @@
 #include "host/pipeline/model_error.h"
 #include "robot/sim/shape_sdf.h"
 #include "tests/support/gpu_test.h"
+#include "tests/support/look_at.h"
 #include "tests/support/random.h"
 
 namespace slamm {
 namespace {
 
+using test::look_at;
+
 const Intrinsics kK{525.0f, 525.0f, 319.5f, 239.5f, 640, 480};
 const Eigen::Vector3d kBoxSize(0.09, 0.06, 0.05);
 
 // World z up, the table top is z = 0.
-Pose look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Pose T = Pose::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
-
 Pose box_pose(double x, double y, double yaw) {
   Pose T = Pose::Identity();
   T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
