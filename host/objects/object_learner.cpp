@@ -58,26 +58,17 @@ bool ObjectLearner::reacquire(const LearnerFrame& frame, const Image<std::uint32
   const Pose lost_at = model_.world_from_object();
   model_.place(last_tracked_);
   const auto last = model_.predict(frame.world_from_camera);
-  const cv::Mat1b region = dilated(last.silhouette, config_.search_px);
+  cv::Mat1b region = dilated(last.silhouette, config_.search_px);
+  if (!moved.empty()) cv::bitwise_and(region, moved, region);
   const cv::Mat1b found =
       object_pixels(*frame.depth, intrinsics_, frame.world_from_camera, plane_, region, exclude, config_.pixels);
-  // The blob of object pixels that moved the most (the largest without a motion mask): other
-  // objects in the search region stood still, or moved less. Blobs are cut from the object
-  // pixels, not from the moved ones: where the object's new place overlaps its old one, its
-  // top reads the same depth as before and is not "moved", which would split it in two.
+  // The largest blob: another object the robot moved may be in the search region too.
   cv::Mat1i blobs, stats;
   cv::Mat1d centres;
   const int n = cv::connectedComponentsWithStats(found, blobs, stats, centres, 8, CV_32S);
-  std::vector<int> score(static_cast<std::size_t>(n), 0);
-  for (int y = 0; y < found.rows; ++y) {
-    for (int x = 0; x < found.cols; ++x) {
-      if (moved.empty() || moved(y, x) != 0) ++score[static_cast<std::size_t>(blobs(y, x))];
-    }
-  }
   int best = 0;
   for (int b = 1; b < n; ++b) {
-    const auto sb = static_cast<std::size_t>(b);
-    if (score[sb] > 0 && (best == 0 || score[sb] > score[static_cast<std::size_t>(best)])) best = b;
+    if (best == 0 || stats(b, cv::CC_STAT_AREA) > stats(best, cv::CC_STAT_AREA)) best = b;
   }
   // Most of the object must be in view again: a sliver under the retreating hand would drag
   // the model onto it.
