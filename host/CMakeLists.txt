@@ -21,6 +21,7 @@ add_library(slamm_host STATIC
   mesh/mesh_components.cpp
   mesh/marching_cubes_tables.cpp
   objects/colour_histograms.cpp
+  objects/contour_alignment.cpp
   objects/object_appearance.cpp
   objects/level_set.cpp
   objects/level_set_kernels.cpp

@@ -93,6 +93,22 @@ bool ObjectLearner::reacquire(const LearnerFrame& frame, const Image<std::uint32
   return true;
 }
 
+Pose ObjectLearner::aligned(const LearnerFrame& frame, const ObjectModel::Prediction& prediction,
+                             const Pose& predicted_at, const Pose& estimate, const Image<std::uint32_t>& exclude) {
+  // The predicted outline moves with E's estimate (the outline of the surface at the new pose
+  // is nearly the same points for a frame's motion).
+  const Pose motion = estimate * predicted_at.inverse();
+  std::vector<Eigen::Vector3d> outline;
+  outline.reserve(prediction.outline.size());
+  for (const Eigen::Vector3d& p : prediction.outline) outline.push_back(motion * (frame.world_from_camera * p));
+  const ContourAlignment a = align_contour(outline, last_mask_, exclude.pixels.empty() ? cv::Mat1b() : to_mat(exclude),
+                                           intrinsics_, frame.world_from_camera, plane_, config_.contour);
+  spdlog::debug("contour alignment: {} points, {:.2f} -> {:.2f} px, {}", a.points, a.residual_before_px,
+                a.residual_after_px, a.applied ? "applied" : a.failure);
+  frames_contour_aligned_ += a.applied;
+  return a.correction * estimate;
+}
+
 bool ObjectLearner::still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b& moved) {
   if (moved.empty() || !at_rest_) return at_rest_ = false;
   cv::Mat1b touched;
@@ -135,11 +151,16 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
     // pixels past the fingers, and at level 2 they fell under min_inliers on most frames. The
     // guess guides E: where E cannot confirm a pose (the sides the hand turns into view, which
     // the model has not seen) the frame is fused where the hand holds the object.
-    report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera,
-                                   {.fuse = visible,
-                                    .motion_scale = found ? config_.reacquired_motion_scale : 1.0,
-                                    .coarsest_level = guess ? 1 : 2,
-                                    .guided = guess != nullptr});
+    TrackOptions options{.fuse = visible,
+                         .motion_scale = found ? config_.reacquired_motion_scale : 1.0,
+                         .coarsest_level = guess ? 1 : 2,
+                         .guided = guess != nullptr};
+    if (!guess && config_.align_contour) {
+      options.refine = [&, predicted_at = model_.world_from_object()](const Pose& estimate) {
+        return aligned(frame, prediction, predicted_at, estimate, exclude);
+      };
+    }
+    report = model_.track_and_fuse(*frame.depth, *frame.rgba, last_mask_, frame.world_from_camera, options);
   }
   frames_at_guess_ += report.at_prediction;
   spdlog::debug("object learner: silhouette {} px, object {} px, tracked {} ({:.0f} % inliers) {}",

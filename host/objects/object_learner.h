@@ -20,6 +20,7 @@
 #include "host/core/intrinsics.h"
 #include "host/core/pose.h"
 #include "host/discovery/support_plane.h"
+#include "host/objects/contour_alignment.h"
 #include "host/objects/object_appearance.h"
 #include "host/objects/object_model.h"
 #include "host/objects/object_pixels.h"
@@ -55,6 +56,13 @@ struct ObjectLearnerConfig {
   // under the hand is tracked, but what little shows of it would not improve the model and a
   // finger the self-mask missed would be fused as object.
   double min_visible_share = 0.6;
+  // E's pose of an object on the table (not carried) is refined by contour alignment: slid
+  // and turned in the table's plane until its predicted outline meets its object pixels'.
+  // On the second scene the green book went 3.7 -> 0.8 mm, the red tin 0.6 -> 0.4, the cube
+  // 0.5 -> 0.8; on the default scene the tape dispenser 0.45 -> 1.2 mm (its model's outline
+  // overhangs where the top is seen at a grazing angle, and pulls), the others within 0.05.
+  bool align_contour = true;
+  ContourAlignmentParams contour;
 };
 
 class ObjectLearner {
@@ -88,6 +96,8 @@ class ObjectLearner {
   int frames_lost() const noexcept { return frames_lost_; }
   // Tracked frames whose pose is the guess, not E's (E failed or strayed from it).
   int frames_at_guess() const noexcept { return frames_at_guess_; }
+  // Tracked frames whose pose contour alignment corrected.
+  int frames_contour_aligned() const noexcept { return frames_contour_aligned_; }
   const cv::Mat1b& last_mask() const noexcept { return last_mask_; }  // 255 = the object's pixels
   // Why frames were lost, and how often (the failure's text with its digits as '#').
   const std::map<std::string, int>& lost_reasons() const noexcept { return lost_reasons_; }
@@ -106,6 +116,10 @@ class ObjectLearner {
   // margin of where the object was last tracked, and the model moved from there so that its
   // predicted surface's centroid meets the blob's. False (T_wi as it was) when none is there.
   bool reacquire(const LearnerFrame& frame, const Image<std::uint32_t>& exclude, const cv::Mat1b& moved);
+  // E's estimate of an object on the table, refined by contour alignment of the outline of
+  // `prediction` (made at T_wi = predicted_at) against the object's pixels (last_mask_).
+  Pose aligned(const LearnerFrame& frame, const ObjectModel::Prediction& prediction, const Pose& predicted_at,
+               const Pose& estimate, const Image<std::uint32_t>& exclude);
 
   // True until motion verification first sees the scene change around the object's predicted
   // silhouette: until then the object stands where the model's frame was set, and each frame
@@ -118,6 +132,7 @@ class ObjectLearner {
   // false for good once it was not, and whenever `moved` is empty (nothing says so).
   bool still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b& moved);
   int frames_tracked_ = 0, frames_lost_ = 0, lost_streak_ = 0, reacquisitions_ = 0, frames_at_guess_ = 0;
+  int frames_contour_aligned_ = 0;
   Pose last_tracked_ = Pose::Identity();  // T_wi when the object was last tracked (or seeded)
   std::map<std::string, int> lost_reasons_;
 };

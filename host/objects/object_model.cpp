@@ -137,6 +137,20 @@ ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
     }
   }
   if (n > 0) p.centroid /= n;
+  const cv::Rect box(window_.x, window_.y, window_.width, window_.height);
+  for (int y = 0; y < depth.height; ++y) {
+    for (int x = 0; x < depth.width; ++x) {
+      const double z = depth.at(x, y);
+      if (!(z > 0)) continue;
+      const int u = window_.x + x, v = window_.y + y;
+      const auto inside = [&](int du, int dv) {
+        const cv::Point q(u + du, v + dv);
+        return box.contains(q) && p.silhouette(q) != 0;
+      };
+      if (inside(-1, 0) && inside(1, 0) && inside(0, -1) && inside(0, 1)) continue;
+      p.outline.push_back(camera_point(intrinsics_, u, v, z));
+    }
+  }
   return p;
 }
 
@@ -240,7 +254,7 @@ ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth,
   if (!report.failure.empty() && !options.guided) return report;
   report.tracked = true;
   report.at_prediction = !report.failure.empty();
-  if (!report.at_prediction) world_from_object_ = estimate;
+  if (!report.at_prediction) world_from_object_ = options.refine ? options.refine(estimate) : estimate;
   const Pose object_from_camera = world_from_object_.inverse() * world_from_camera;
   if (options.fuse) {
     record_fusion(object_from_camera);

@@ -16,8 +16,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <opencv2/core/mat.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/context.h"
 #include "engine/stream.h"
@@ -95,6 +97,9 @@ struct TrackOptions {
   // that the model has not seen, partly behind the fingers: E cannot confirm a pose on
   // surface it does not have, and without this those sides were never learned.
   bool guided = false;
+  // Applied to E's accepted estimate before F: the pose to fuse at and to keep (the learner's
+  // contour alignment of an object on the table). Not applied to a guided track's prediction.
+  std::function<Pose(const Pose& world_from_object)> refine;
 };
 
 class ObjectModel {
@@ -111,6 +116,9 @@ class ObjectModel {
   struct Prediction {
     cv::Mat1b silhouette;
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    // The surface points under the silhouette's boundary pixels (camera frame): the outline
+    // contour alignment matches.
+    std::vector<Eigen::Vector3d> outline;
   };
   Prediction predict(const Pose& world_from_camera);
   // Sets T_wi (re-acquiring an object that was lost: the next predict() looks for it there).

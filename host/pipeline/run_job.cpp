@@ -115,6 +115,7 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
   j["learned"] = true;
   j["frames_tracked"] = learner->frames_tracked();
   j["frames_lost"] = learner->frames_lost();
+  j["frames_contour_aligned"] = learner->frames_contour_aligned();  // on the table: E's pose slid onto the outline
   j["frames_at_hand"] = learner->frames_at_guess();  // carried frames at the hand's pose: E failed or strayed
   j["lost_reasons"] = learner->lost_reasons();
   j["reacquisitions"] = learner->reacquisitions();

@@ -16,13 +16,13 @@ TEST(RunWorkbench, VerifiesTheObjectsThatMoveRejectsTheMatAndReportsTheUnreachab
   const auto r = test::run_slamm("run --scene '" SLAMM_SOURCE_DIR "/assets/scenes/workbench.json' --out '" +
                                  out.path().string() + "' --explore-frames 60");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  // Issue 6 asks for every model within 3 mm; today the green book ends at 3.7 mm (a flat,
-  // plain slab: while it turns E slides along its top, and the model holds a second copy of it
-  // a little offset), the other four at 0.25-0.61 mm (session 11).
+  // Issue 6 asks for every model within 3 mm. The green book, a flat plain slab that E slid
+  // along its own top while it turned, was at 3.7-3.9 mm (two offset copies of it) until
+  // contour alignment; with it all five are at 0.32-0.79 mm (session 13, the book 0.79).
   test::expect_run(out.path(),
                    {.objects = {"red_tin", "green_book", "white_mug", "purple_cube", "orange_puck"},
                     .rejected = {{"place_mat", "no motion in its footprint"}, {"far_box", "unreachable"}},
-                    .within_3mm = 4},
+                    .within_3mm = 5},
                    r.out);
 }
 
