@@ -43,6 +43,9 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>
   const Eigen::Matrix<float, 3, 4> t = camera_from_volume.matrix().topRows<3>().cast<float>();
   const auto voxel = static_cast<float>(grid.voxel_size);
   const auto mu = static_cast<float>(grid.truncation);
+  // Free space is fused only in bricks that held a surface before the frame (integrate.comp).
+  const std::vector<std::uint32_t> flags = brick_flags(grid);
+  const int bricks = grid.n / SLAMM_BRICK;
   for (int z = 0; z < grid.n; ++z) {
     for (int y = 0; y < grid.n; ++y) {
       for (int x = 0; x < grid.n; ++x) {
@@ -66,10 +69,12 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>
                         : 1.0f;
         const float sdf = (d - pc.z()) * along_normal;
         if (sdf < -mu) continue;
+        const float f = std::min(1.0f, sdf / mu);
+        const auto brick = static_cast<std::size_t>(((z / SLAMM_BRICK) * bricks + y / SLAMM_BRICK) * bricks + x / SLAMM_BRICK);
+        if (f >= 1.0f && flags[brick] == 0u) continue;
         const std::size_t i = grid.index(x, y, z);
         const float w = forget ? 0.0f : grid.weight[i];
         const float f_old = w > 0 ? grid.tsdf[i] : 0.0f;
-        const float f = std::min(1.0f, sdf / mu);
         grid.tsdf[i] = as_half((f_old * w + f) / (w + 1.0f));
         grid.weight[i] = as_half(std::min(w + 1.0f, settings.max_weight));
         if (std::abs(sdf) < mu) {

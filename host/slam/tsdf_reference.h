@@ -19,7 +19,8 @@ struct FusionSettings {
   bool heal = false;
 };
 
-// F over every voxel (no culling: the reference shows what culling must not change).
+// F over every voxel (no culling: the reference shows what culling must not change). Free
+// space is fused only in bricks that held a surface before the frame, as integrate.comp does.
 void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>& normal,
                const Image<std::uint32_t>& rgba,
                const Image<std::uint32_t>* mask, const Intrinsics& k, const Pose& world_from_camera,

@@ -1,10 +1,14 @@
 #version 460
 // Brick culling for fusion: one invocation per 8^3 brick. A brick is kept when it may hold a
 // voxel that the frame updates - inside the view frustum and not entirely behind the
-// truncation band of the depth it projects onto (free space in front is updated, so it is
-// kept; behind it the band reaches mu / max(|n . ray|, SLAMM_MIN_SDF_COS) along the ray, with
-// the smallest |n . ray| of the tiles it covers, less the change of the ray across half a
-// pixel: a voxel takes its normal from its nearest pixel and its depth from up to four). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids.
+// truncation band of the depth it projects onto (the band reaches mu / max(|n . ray|,
+// SLAMM_MIN_SDF_COS) along the ray, with the smallest |n . ray| of the tiles it covers, less
+// the change of the ray across half a pixel: a voxel takes its normal from its nearest pixel
+// and its depth from up to four). Free space in front of the band is fused only in bricks that
+// held a surface before the frame (integrate.comp), so a brick whose flag is 0 and that lies
+// wholly in front of the band of every pixel it covers is not kept either: that is the frustum
+// between the camera and the surface. Kept brick ids are appended to the list: list[0] = count,
+// list[4...] = ids, with SLAMM_BRICK_HELD_SURFACE set where the brick's flag was set.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_index.glsl"
 #include "tsdf_voxel.glsl"
@@ -12,14 +16,14 @@
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
 layout(std430, binding = 0) readonly buffer Tiles { vec4 tiles[]; };
 layout(std430, binding = 1) buffer List { uint list[]; };
-// Brick flags: a kept brick's is cleared here and set again by integrate.comp if it still
-// holds a surface after the frame.
-layout(std430, binding = 2) writeonly buffer Flags { uint flags[]; };
+// Brick flags: read, and a kept brick's is cleared here and set again by integrate.comp if it
+// still holds a surface after the frame.
+layout(std430, binding = 2) buffer Flags { uint flags[]; };
 
 // A brick covering more tiles than this is kept without looking at them (it is near the camera).
 const uint kMaxTiles = 256;
 
-bool keep(uvec3 brick) {
+bool keep(uvec3 brick, bool held_surface) {
   const float side = float(SLAMM_BRICK) * p.voxel_size;
   float z_min = 1e30, z_max = -1e30;
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
@@ -53,18 +57,24 @@ bool keep(uvec3 brick) {
   if ((tile_hi.x - tile_lo.x + 1) * (tile_hi.y - tile_lo.y + 1) > kMaxTiles) return true;
   // The farthest depth and the most grazing normal over the tiles, taken apart: one voxel's
   // depth and normal may come from pixels in different tiles.
-  float far = 0.0, along = 1.0;
+  float front = 1e30, far = 0.0, along = 1.0;
   for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
     for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
       const vec4 t = tiles[ty * tile_count.x + tx];
       if (t.y > 0.0) {
+        front = min(front, t.w);
         far = max(far, t.y);
         along = min(along, t.z);
       }
     }
   }
+  if (far <= 0.0) return false;
   const float margin = 1.0 / p.intrinsics.x + 1.0 / p.intrinsics.y;
-  return far > 0.0 && z_min <= far + p.truncation / max(along - margin, SLAMM_MIN_SDF_COS);
+  const float behind = p.truncation / max(along - margin, SLAMM_MIN_SDF_COS);
+  if (z_min > far + behind) return false;
+  // In front of every pixel's band (the tiles' fourth value, see depth_tiles.comp) each voxel's
+  // signed distance is at least mu: fused, it would be free space.
+  return held_surface || z_max + 1e-4 > front;
 }
 
 void main() {
@@ -72,8 +82,9 @@ void main() {
   const uint id = slamm_linear_index();
   if (id >= bricks * bricks * bricks) return;
   const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
-  if (!keep(brick)) return;
+  const bool held_surface = flags[id] != 0u;
+  if (!keep(brick, held_surface)) return;
   const uint slot = atomicAdd(list[0], 1u);
-  list[4 + slot] = id;
+  list[4 + slot] = held_surface ? id | SLAMM_BRICK_HELD_SURFACE : id;
   flags[id] = 0u;
 }

@@ -48,6 +48,9 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 // surfaces seen at grazing angles keep a full truncation band; the scale stops at this cosine,
 // so the band behind a surface reaches at most mu / SLAMM_MIN_SDF_COS along the ray.
 #define SLAMM_MIN_SDF_COS 0.2
+// Set on a culled brick's id in the brick list when the brick held a surface before the frame:
+// only then does fusion update the free space in it (integrate.comp).
+#define SLAMM_BRICK_HELD_SURFACE 0x80000000u
 // Depth tiles of 16x16 pixels summarise a frame for brick culling.
 #define SLAMM_DEPTH_TILE 16
 

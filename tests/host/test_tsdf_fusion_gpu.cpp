@@ -7,6 +7,8 @@
 #include <glm/packing.hpp>
 #include <glm/vec4.hpp>
 
+#include <set>
+
 #include "engine/stream.h"
 #include "engine/transfer.h"
 #include "host/core/gpu_image.h"
@@ -32,7 +34,9 @@ Pose random_pose(std::mt19937& rng, double angle, double shift) {
   return exp_se3(twist);
 }
 
-// A random observed state: tsdf in [-1, 1], weights 0..40 (a third unobserved), random colours.
+// A random observed state: tsdf in [-1, 1], weights 0..40 (a third unobserved), random colours;
+// then half the bricks hold no surface (unobserved, or observed free space at tsdf 1), where
+// fusion must leave free space alone.
 TsdfGrid random_grid(std::mt19937& rng, int n, double side, const Pose& world_from_volume) {
   TsdfGrid grid(n, side / n, 5.0 * side / n);
   grid.world_from_volume = world_from_volume;
@@ -42,6 +46,25 @@ TsdfGrid random_grid(std::mt19937& rng, int n, double side, const Pose& world_fr
     grid.weight[i] = w < 20 ? 0.0f : w - 19.0f;
     grid.tsdf[i] = grid.weight[i] > 0 ? glm::unpackHalf1x16(glm::packHalf1x16(u(rng))) : 1.0f;
     grid.rgba[i] = grid.weight[i] > 0 ? (static_cast<std::uint32_t>(rng()) & 0x0fffffffu) : 0u;
+  }
+  const int bricks = n / SLAMM_BRICK;
+  std::vector<int> empty(static_cast<std::size_t>(bricks * bricks * bricks));
+  for (auto& e : empty) e = static_cast<int>(rng() % 4);  // 0, 1: keep; 2: unobserved; 3: free
+  for (int z = 0; z < n; ++z) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const int e = empty[static_cast<std::size_t>(((z / SLAMM_BRICK) * bricks + y / SLAMM_BRICK) * bricks + x / SLAMM_BRICK)];
+        if (e < 2) continue;
+        const std::size_t i = grid.index(x, y, z);
+        if (e == 2 || grid.weight[i] == 0.0f) {
+          grid.weight[i] = 0.0f;
+          grid.tsdf[i] = 1.0f;
+          grid.rgba[i] = 0u;
+        } else {
+          grid.tsdf[i] = 1.0f;
+        }
+      }
+    }
   }
   return grid;
 }
@@ -170,8 +193,10 @@ TEST_F(TsdfFusionGpu, AWindowOfTheImageFusesLikeTheWholeFrameWithNothingOutside)
   check(48, nullptr, &window);
 }
 
-TEST_F(TsdfFusionGpu, ClearedVolumeFusedOnceFromAFlatWall) {
-  // A wall at 1 m straight ahead: voxels just in front read ~+1 band, at the wall ~0.
+TEST_F(TsdfFusionGpu, AFlatWallFusedTwiceCarvesFreeSpaceOnlyInBricksThatHoldItsSurface) {
+  // A wall at 1 m straight ahead: voxels in the band read eta / mu, at the wall ~0. Free space
+  // (eta >= mu) is fused only in bricks that held a surface before the frame: none the first
+  // time, the wall's bricks the second.
   TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.64, -0.64, 0.5)), 4.0, 100.0f};
   TsdfVolume volume(context(), config);
   const Image<float> depth(kW, kH, 1.0f);
@@ -186,20 +211,45 @@ TEST_F(TsdfFusionGpu, ClearedVolumeFusedOnceFromAFlatWall) {
   s.barrier();
   integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
   s.submit_and_wait();
-  const TsdfGrid grid = volume.download(context());
   // The voxel column through the image centre: z index k has its centre at 0.5 + (k + 0.5) * 0.02.
   const double mu = volume.truncation();
+  const auto eta_at = [&](int k) { return 1.0 - (0.5 + (k + 0.5) * volume.voxel_size()); };
+  std::set<int> wall_bricks;
+  const TsdfGrid once = volume.download(context());
   for (int k = 0; k < 64; ++k) {
-    const double z = 0.5 + (k + 0.5) * volume.voxel_size();
-    const std::size_t i = grid.index(32, 32, k);
-    const double eta = 1.0 - z;
-    if (eta < -mu) {
-      EXPECT_EQ(grid.weight[i], 0.0f) << "behind the band at z=" << z;
+    const double eta = eta_at(k);
+    const std::size_t i = once.index(32, 32, k);
+    if (eta < -mu || eta >= mu) {
+      EXPECT_EQ(once.weight[i], 0.0f) << "outside the band at eta=" << eta;
     } else {
-      EXPECT_EQ(grid.weight[i], 1.0f) << z;
-      EXPECT_NEAR(grid.tsdf[i], std::min(1.0, eta / mu), 2e-3) << z;
+      EXPECT_EQ(once.weight[i], 1.0f) << eta;
+      EXPECT_NEAR(once.tsdf[i], eta / mu, 2e-3) << eta;
+      wall_bricks.insert(k / SLAMM_BRICK);
     }
   }
+  ASSERT_FALSE(wall_bricks.empty());
+  s.begin();
+  integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
+  s.submit_and_wait();
+  const TsdfGrid twice = volume.download(context());
+  int carved = 0;
+  for (int k = 0; k < 64; ++k) {
+    const double eta = eta_at(k);
+    const std::size_t i = twice.index(32, 32, k);
+    if (eta < -mu) {
+      EXPECT_EQ(twice.weight[i], 0.0f) << "behind the band at eta=" << eta;
+    } else if (eta < mu) {
+      EXPECT_EQ(twice.weight[i], 2.0f) << eta;
+      EXPECT_NEAR(twice.tsdf[i], eta / mu, 2e-3) << eta;
+    } else if (wall_bricks.count(k / SLAMM_BRICK) != 0) {
+      EXPECT_EQ(twice.weight[i], 1.0f) << "free space in a brick of the wall, eta=" << eta;
+      EXPECT_EQ(twice.tsdf[i], 1.0f);
+      ++carved;
+    } else {
+      EXPECT_EQ(twice.weight[i], 0.0f) << "free space in an empty brick, eta=" << eta;
+    }
+  }
+  EXPECT_GT(carved, 0) << "no free voxel shares a brick with the band";
 }
 
 }  // namespace
