@@ -33,24 +33,39 @@ float huber_weight(float r) {
 
 // Reference intensity at a sub-pixel position, bilinear over four valid pixels; false when any
 // of them has no model surface.
-bool sample_ref(vec2 uv, out float value) {
-  const ivec2 base = ivec2(floor(uv));
-  if (base.x < 0 || base.y < 0 || base.x + 1 >= int(p.size.x) || base.y + 1 >= int(p.size.y)) return false;
-  const vec2 f = uv - vec2(base);
-  const uint i = uint(base.y) * p.size.x + uint(base.x);
-  if (ref_vertex[i].w == 0.0 || ref_vertex[i + 1].w == 0.0 || ref_vertex[i + p.size.x].w == 0.0 ||
-      ref_vertex[i + p.size.x + 1].w == 0.0) {
+float bilinear(float top_left, float top_right, float bottom_left, float bottom_right, vec2 f) {
+  return mix(mix(top_left, top_right, f.x), mix(bottom_left, bottom_right, f.x), f.y);
+}
+
+// The reference intensity bilinear at uv and its central differences one pixel either way in
+// x and y (the sums of the photometric term). Those five samples cover 12 pixels, read once here
+// (five separate bilinear reads would load 20, each with its validity); false unless all 12
+// are inside the image and hold a surface, as each of the five needs its four.
+bool sample_ref_cross(vec2 uv, out float centre, out vec2 difference) {
+  const ivec2 b = ivec2(floor(uv));
+  if (b.x < 1 || b.y < 1 || b.x + 2 >= int(p.size.x) || b.y + 2 >= int(p.size.y)) return false;
+  const uint w = p.size.x;
+  // Row starts: (x, y-1), (x-1, y), (x-1, y+1), (x, y+2) for the pixel b = (x, y).
+  const uint r0 = uint(b.y - 1) * w + uint(b.x), r1 = r0 + w - 1u, r2 = r1 + w, r3 = r2 + w + 1u;
+  const vec2 top_w = vec2(ref_vertex[r0].w, ref_vertex[r0 + 1u].w);
+  const vec4 upper_w = vec4(ref_vertex[r1].w, ref_vertex[r1 + 1u].w, ref_vertex[r1 + 2u].w, ref_vertex[r1 + 3u].w);
+  const vec4 lower_w = vec4(ref_vertex[r2].w, ref_vertex[r2 + 1u].w, ref_vertex[r2 + 2u].w, ref_vertex[r2 + 3u].w);
+  const vec2 bottom_w = vec2(ref_vertex[r3].w, ref_vertex[r3 + 1u].w);
+  if (any(equal(upper_w, vec4(0.0))) || any(equal(lower_w, vec4(0.0))) ||
+      any(equal(vec4(top_w, bottom_w), vec4(0.0)))) {
     return false;
   }
-  value = mix(mix(ref_intensity[i], ref_intensity[i + 1], f.x),
-              mix(ref_intensity[i + p.size.x], ref_intensity[i + p.size.x + 1], f.x), f.y);
+  const vec2 top = vec2(ref_intensity[r0], ref_intensity[r0 + 1u]);
+  const vec4 upper = vec4(ref_intensity[r1], ref_intensity[r1 + 1u], ref_intensity[r1 + 2u], ref_intensity[r1 + 3u]);
+  const vec4 lower = vec4(ref_intensity[r2], ref_intensity[r2 + 1u], ref_intensity[r2 + 2u], ref_intensity[r2 + 3u]);
+  const vec2 bottom = vec2(ref_intensity[r3], ref_intensity[r3 + 1u]);
+  const vec2 f = uv - vec2(b);
+  centre = bilinear(upper.y, upper.z, lower.y, lower.z, f);
+  difference = vec2(bilinear(upper.z, upper.w, lower.z, lower.w, f) - bilinear(upper.x, upper.y, lower.x, lower.y, f),
+                    bilinear(lower.y, lower.z, bottom.x, bottom.y, f) - bilinear(top.x, top.y, upper.y, upper.z, f));
   return true;
 }
 
-// The 29 partial sums in named vectors with constant indices: a float[29] indexed in a loop
-// became per-lane scratch memory on lavapipe and cost more than half of the whole reduction.
-// Layout (SLAMM_ICP_TERMS): J^T W J upper triangle row by row (0-20), J^T W r (21-26), the
-// weighted squared error (27), the inlier count (28).
 struct Sums {
   vec4 s0, s1, s2, s3, s4, s5, s6;
   float count;
@@ -92,11 +107,11 @@ void main() {
             accumulate(t, p.geometric_scale * nr.xyz, p.geometric_scale * cross(q, nr.xyz), rg, huber_weight(rg));
             t.count += 1.0;
             // Photometric, where the reference has a surface around pi(q).
-            float i0, ix0, ix1, iy0, iy1;
-            if (p.photometric_scale > 0.0 && sample_ref(uv, i0) && sample_ref(uv - vec2(1, 0), ix0) &&
-                sample_ref(uv + vec2(1, 0), ix1) && sample_ref(uv - vec2(0, 1), iy0) && sample_ref(uv + vec2(0, 1), iy1)) {
+            float i0;
+            vec2 difference;
+            if (p.photometric_scale > 0.0 && sample_ref_cross(uv, i0, difference)) {
               const float rp = p.photometric_scale * (i0 - live_intensity[i]);
-              const vec2 grad = 0.5 * p.photometric_scale * vec2(ix1 - ix0, iy1 - iy0);
+              const vec2 grad = 0.5 * p.photometric_scale * difference;
               const float iz = 1.0 / q.z;
               const vec3 g = vec3(grad.x * p.intrinsics.x * iz, grad.y * p.intrinsics.y * iz,
                                   -(grad.x * p.intrinsics.x * q.x + grad.y * p.intrinsics.y * q.y) * iz * iz);
