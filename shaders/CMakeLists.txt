@@ -15,6 +15,7 @@ slamm_add_shaders(
     fusion/cull_bricks.comp
     fusion/brick_dispatch.comp
     fusion/integrate.comp
+    raycast/ray_ranges.comp
     raycast/raycast.comp
     tracking/icp_reduce.comp
     levelset/levelset_evolve.comp

@@ -27,6 +27,9 @@ struct RaycastMaps {
   engine::Buffer rgba;       // uint RGBA8
   engine::Buffer intensity;  // float
   engine::Buffer gray;       // float, Phong-shaded virtual gray
+  // Scratch of the cast: each ray tile's depth range of surface bricks (ray_ranges.comp),
+  // sized for these intrinsics (a window of them needs fewer tiles).
+  engine::Buffer ray_ranges;
 };
 
 // The same maps on the host (what read_back gives and the CPU reference returns).
@@ -49,6 +52,8 @@ class Raycaster {
               const Pose& world_from_camera, ViewRange range = {}) const;
 
  private:
+  bool skip_empty_bricks_;
+  engine::Kernel ranges_;
   engine::Kernel kernel_;
 };
 

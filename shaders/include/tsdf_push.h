@@ -53,6 +53,9 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 #define SLAMM_BRICK_HELD_SURFACE 0x80000000u
 // Depth tiles of 16x16 pixels summarise a frame for brick culling.
 #define SLAMM_DEPTH_TILE 16
+// Ray casting starts and stops each tile of 8x8 rays within the depths of the surface bricks
+// that cover it (shaders/raycast/ray_ranges.comp).
+#define SLAMM_RAY_TILE 8
 
 SLAMM_GPU_END
 

@@ -7,6 +7,9 @@
 // camera), colour, intensity, and the Phong-shaded "virtual gray". Misses write zeros.
 // Regions and bricks that hold no surface (flags kept by fusion) are crossed in one leap: the
 // ray resumes where it leaves the region or brick, with the tsdf there taken as free space (+1).
+// Since only bricks with a surface are sampled, each ray also starts and stops within the depth
+// range of the surface bricks over its tile (ray_ranges.comp): the same hits, fewer leaps, and
+// rays that meet no surface brick stop at once.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_sample.glsl"
@@ -19,6 +22,7 @@ layout(std430, binding = 3) writeonly buffer Colour { uint rgba[]; };
 layout(std430, binding = 4) writeonly buffer Intensity { float intensity[]; };
 layout(std430, binding = 5) writeonly buffer Gray { float gray[]; };
 layout(std430, binding = 6) readonly buffer Flags { uint flags[]; };
+layout(std430, binding = 7) readonly buffer Ranges { uint ranges[]; };
 layout(constant_id = 3) const bool kSkipEmptyBricks = true;
 
 void write_miss(uint i) {
@@ -51,7 +55,14 @@ void main() {
   const float side = float(p.n);
   const vec2 range = box_range(origin, dir, side);
   float t = max(range.x, p.near_plane);
-  const float t_end = min(range.y, p.far_plane);
+  float t_end = min(range.y, p.far_plane);
+  if (kSkipEmptyBricks) {
+    // A voxel of slack either way for rounding: the leaps in between are exact.
+    const uvec2 tiles = (p.image_size + SLAMM_RAY_TILE - 1) / SLAMM_RAY_TILE;
+    const uint tile = (pixel.y / SLAMM_RAY_TILE) * tiles.x + pixel.x / SLAMM_RAY_TILE;
+    t = max(t, uintBitsToFloat(ranges[tile]) - p.voxel_size);
+    t_end = min(t_end, uintBitsToFloat(ranges[tiles.x * tiles.y + tile]) + p.voxel_size);
+  }
   if (t >= t_end) {
     write_miss(i);
     return;
@@ -119,10 +130,7 @@ void main() {
     return;
   }
   const vec3 hit = origin + t_hit * dir;
-  const vec3 gradient = vec3(
-      tsdf_trilinear(volume, hit + vec3(1, 0, 0), p.n).x - tsdf_trilinear(volume, hit - vec3(1, 0, 0), p.n).x,
-      tsdf_trilinear(volume, hit + vec3(0, 1, 0), p.n).x - tsdf_trilinear(volume, hit - vec3(0, 1, 0), p.n).x,
-      tsdf_trilinear(volume, hit + vec3(0, 0, 1), p.n).x - tsdf_trilinear(volume, hit - vec3(0, 0, 1), p.n).x);
+  const vec3 gradient = tsdf_gradient(volume, hit, p.n);
   const float g = length(gradient);
   if (g <= 0.0) {
     write_miss(i);
