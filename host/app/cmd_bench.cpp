@@ -23,6 +23,7 @@
 #include "host/slam/preprocessor.h"
 #include "host/slam/raycaster.h"
 #include "host/slam/reference_pyramid.h"
+#include "host/slam/scene_slam.h"
 #include "host/slam/tsdf_integrator.h"
 #include "host/slam/tsdf_volume.h"
 #include "host/slam/synthetic_frame.h"
@@ -92,7 +93,7 @@ void run(const Options& o) {
   }
 
   engine::Context context;
-  Preprocessor pre(context, k);
+  Preprocessor pre(context, k, SceneSlamConfig{}.preprocess);  // the scene's
   engine::Stream stream(context);
   pre.upload(depth, rgba);
   Samples samples;

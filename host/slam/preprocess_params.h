@@ -13,7 +13,7 @@ struct PreprocessParams {
   float max_depth = 8.0f;           // metres; Kinect-class sensors are unreliable beyond
   float sigma_space = 4.0f;         // pixels
   float sigma_range = 0.03f;        // metres
-  int radius = 6;                   // pixels, ~1.5 sigma_space: weights beyond are < 0.33 %
+  int radius = 6;                   // pixels (13x13: objects' normals, see SceneSlamConfig)
   float depth_jump = 0.1f;          // metres, pyramid: children beyond this from the nearest drop out
   float normal_jump_ratio = 0.05f;  // a 5 % depth step between neighbours breaks a normal
   int levels = 3;

@@ -25,7 +25,12 @@ namespace slamm {
 
 struct SceneSlamConfig {
   TsdfVolumeConfig volume;
-  PreprocessParams preprocess;
+  // KinectFusion's 7x7 bilateral (PCL KinFu: sigma 4.5 px, 30 mm): a quarter of the 13x13
+  // window's taps (its 44 ms was most of preprocessing on lavapipe), and on 7-Scenes the
+  // tracking is no worse (ATE 10.8 -> 10.3 mm). Objects keep the 13x13 window: on a 2 mm
+  // voxel model their fused signed distances follow the live normals, and the 7x7 one left the
+  // carried box's model 1.6 -> 1.9 mm off.
+  PreprocessParams preprocess{.sigma_space = 4.5f, .radius = 3};
   IcpParams icp;
   ViewRange range;
 };
