@@ -64,6 +64,13 @@ TsdfVolumeConfig object_volume(const OrientedBox& box, const ObjectModelConfig& 
   corner.linear() = box.axes;
   corner.translation() = box.centre - box.axes * Eigen::Vector3d::Constant(v.side / 2);
   v.world_from_volume = corner;
+  // Objects keep KinectFusion's free space everywhere, as their models were fused before the
+  // scene dropped it for speed: a weight of free space seen around the object resists a frame
+  // fused a little off. On the second scene, fusing it only in surface bricks left the purple
+  // cube at 3.5 mm (p90 15 mm; 1.05 mm fusing it everywhere), though the green book, whose
+  // model swings between 0.8 and 2.7 mm with any small change, came out at 1.7 mm (2.7).
+  // An object's volume is small, so this costs little.
+  v.fuse_all_free_space = true;
   return v;
 }
 

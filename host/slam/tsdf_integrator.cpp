@@ -38,6 +38,7 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
                             const Pose& world_from_camera, ViewRange range, MaskUse use) const {
   auto push = make_view_push(volume, intrinsics_, world_from_camera, range);
   push.flags = mask ? (use == MaskUse::heal ? 3u : 1u) : 0u;
+  if (volume.config().fuse_all_free_space) push.flags |= 4u;
   const auto& list = volume.brick_list();
   // Without a mask any buffer may stand in for it: neither shader reads it (flags bit 0).
   const engine::Buffer& pixel_mask = mask ? *mask : depth;

@@ -71,7 +71,7 @@ void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>
         if (sdf < -mu) continue;
         const float f = std::min(1.0f, sdf / mu);
         const auto brick = static_cast<std::size_t>(((z / SLAMM_BRICK) * bricks + y / SLAMM_BRICK) * bricks + x / SLAMM_BRICK);
-        if (f >= 1.0f && flags[brick] == 0u) continue;
+        if (f >= 1.0f && flags[brick] == 0u && !settings.all_free_space) continue;
         const std::size_t i = grid.index(x, y, z);
         const float w = forget ? 0.0f : grid.weight[i];
         const float f_old = w > 0 ? grid.tsdf[i] : 0.0f;

@@ -17,10 +17,13 @@ struct FusionSettings {
   float max_weight = 100.0f;
   // Healing (integrate.comp, flags bit 1): where the mask is 2, voxels forget what they held.
   bool heal = false;
+  // TsdfVolumeConfig::fuse_all_free_space: free space fused in every brick.
+  bool all_free_space = false;
 };
 
 // F over every voxel (no culling: the reference shows what culling must not change). Free
-// space is fused only in bricks that held a surface before the frame, as integrate.comp does.
+// space is fused only in bricks that held a surface before the frame, as integrate.comp does,
+// unless settings.all_free_space.
 void integrate(TsdfGrid& grid, const Image<float>& depth, const Image<glm::vec4>& normal,
                const Image<std::uint32_t>& rgba,
                const Image<std::uint32_t>* mask, const Intrinsics& k, const Pose& world_from_camera,

@@ -21,6 +21,9 @@ struct TsdfVolumeConfig {
   Pose world_from_volume = Pose::Identity();  // the volume's corner (voxel 0's outer corner)
   double truncation_voxels = 5.0;          // mu in voxels (DESIGN: 4-6)
   float max_weight = 100.0f;               // W_max
+  // Fuse free space in every brick (KinectFusion) rather than only in bricks that hold a
+  // surface (the default; see shaders/fusion/integrate.comp).
+  bool fuse_all_free_space = false;
 };
 
 // Throws std::invalid_argument naming the bad field.

@@ -7,8 +7,9 @@
 // and its depth from up to four). Free space in front of the band is fused only in bricks that
 // held a surface before the frame (integrate.comp), so a brick whose flag is 0 and that lies
 // wholly in front of the band of every pixel it covers is not kept either: that is the frustum
-// between the camera and the surface. Kept brick ids are appended to the list: list[0] = count,
-// list[4...] = ids, with SLAMM_BRICK_HELD_SURFACE set where the brick's flag was set.
+// between the camera and the surface (unless the volume fuses free space everywhere, flags bit
+// 2). Kept brick ids are appended to the list: list[0] = count, list[4...] = ids, with
+// SLAMM_BRICK_FUSES_FREE_SPACE set where fusion updates the brick's free space.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_index.glsl"
 #include "tsdf_voxel.glsl"
@@ -23,7 +24,7 @@ layout(std430, binding = 2) buffer Flags { uint flags[]; };
 // A brick covering more tiles than this is kept without looking at them (it is near the camera).
 const uint kMaxTiles = 256;
 
-bool keep(uvec3 brick, bool held_surface) {
+bool keep(uvec3 brick, bool fuses_free_space) {
   const float side = float(SLAMM_BRICK) * p.voxel_size;
   float z_min = 1e30, z_max = -1e30;
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
@@ -74,7 +75,7 @@ bool keep(uvec3 brick, bool held_surface) {
   if (z_min > far + behind) return false;
   // In front of every pixel's band (the tiles' fourth value, see depth_tiles.comp) each voxel's
   // signed distance is at least mu: fused, it would be free space.
-  return held_surface || z_max + 1e-4 > front;
+  return fuses_free_space || z_max + 1e-4 > front;
 }
 
 void main() {
@@ -82,9 +83,9 @@ void main() {
   const uint id = slamm_linear_index();
   if (id >= bricks * bricks * bricks) return;
   const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
-  const bool held_surface = flags[id] != 0u;
-  if (!keep(brick, held_surface)) return;
+  const bool fuses_free_space = flags[id] != 0u || (p.flags & 4u) != 0u;
+  if (!keep(brick, fuses_free_space)) return;
   const uint slot = atomicAdd(list[0], 1u);
-  list[4 + slot] = held_surface ? id | SLAMM_BRICK_HELD_SURFACE : id;
+  list[4 + slot] = fuses_free_space ? id | SLAMM_BRICK_FUSES_FREE_SPACE : id;
   flags[id] = 0u;
 }

@@ -13,11 +13,12 @@
 // constraint it gives. If sdf >= -mu: f = min(1, sdf/mu),
 // F' = (F W + f) / (W + 1), W' = min(W + 1, W_max); colour is averaged only where |sdf| < mu,
 // with its own weight. Free space (f = 1) is fused only in bricks that held a surface before the
-// frame (flag set; SLAMM_BRICK_HELD_SURFACE in the brick list), as voxel hashing allocates only
-// blocks in the band: it carves away a surface that is no longer there, and elsewhere it would
-// only count how often empty space was seen empty. Unobserved voxels read as free space anyway,
-// and a surface that appears later in such a brick is not held back by a weight of free space.
-// This lets culling drop the bricks in front of the band, most of the view frustum. With flags bit 0 set, only pixels whose mask is non-zero contribute.
+// frame (flag set; SLAMM_BRICK_FUSES_FREE_SPACE in the brick list), as voxel hashing allocates
+// only blocks in the band: it carves away a surface that is no longer there, and elsewhere it
+// would only count how often empty space was seen empty. Unobserved voxels read as free space
+// anyway. This lets culling drop the bricks in front of the band, most of the view frustum. With
+// flags bit 2 free space is fused everywhere (KinectFusion): objects' models, where a weight of
+// free space seen around the object keeps a frame fused a little off from growing a copy. With flags bit 0 set, only pixels whose mask is non-zero contribute.
 // With bit 1 too (healing S_0 after something moved), a mask value of 2 marks a pixel where the
 // scene changed: the voxels it updates forget what they held (W = 0, colour weight 0) and take
 // this frame's measurement, so the surface an object left is gone in one frame rather than
@@ -53,7 +54,7 @@ float depth_at(vec2 uv, float nearest) {
 }
 
 // The voxel at c after this frame (unchanged where the frame does not update it).
-uvec2 fused(ivec3 c, uvec2 voxel, bool held_surface) {
+uvec2 fused(ivec3 c, uvec2 voxel, bool fuses_free_space) {
   const vec3 pc = transform_point(p.camera_from_volume, (vec3(c) + 0.5) * p.voxel_size);
   if (pc.z <= 0.0) return voxel;
   const vec2 uv = vec2(p.intrinsics.x * pc.x / pc.z + p.intrinsics.z, p.intrinsics.y * pc.y / pc.z + p.intrinsics.w);
@@ -71,7 +72,7 @@ uvec2 fused(ivec3 c, uvec2 voxel, bool held_surface) {
   const float sdf = (d - pc.z) * along_normal;
   if (sdf < -p.truncation) return voxel;
   const float f = min(1.0, sdf / p.truncation);
-  if (f >= 1.0 && !held_surface) return voxel;
+  if (f >= 1.0 && !fuses_free_space) return voxel;
 
   const vec2 fw = unpackHalf2x16(voxel.x);
   const float w = forget ? 0.0 : fw.y;
@@ -102,14 +103,14 @@ void main() {
   const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
   if (group >= list[0]) return;
   const uint entry = list[4 + group];
-  const uint id = entry & ~SLAMM_BRICK_HELD_SURFACE;
+  const uint id = entry & ~SLAMM_BRICK_FUSES_FREE_SPACE;
   const uint bricks = p.n / SLAMM_BRICK;
   const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
   const ivec3 c = ivec3(brick * SLAMM_BRICK + gl_LocalInvocationID);
   Voxels volume = Voxels(p.voxels);
   const uint index = voxel_index(c, p.n);
   const uvec2 before = volume.v[index];
-  const uvec2 after = fused(c, before, (entry & SLAMM_BRICK_HELD_SURFACE) != 0u);
+  const uvec2 after = fused(c, before, (entry & SLAMM_BRICK_FUSES_FREE_SPACE) != 0u);
   if (after != before) volume.v[index] = after;
   const vec2 fw = unpackHalf2x16(after.x);
   if (fw.y > 0.0 && fw.x < 1.0) {

@@ -21,7 +21,7 @@ struct TsdfViewPush {
   float near_plane;            // metres: readings and rays start here
   float far_plane;             // metres
   uint reserved;               // keeps the struct a multiple of 16 bytes
-  uint flags;                  // fusion: bit 0, a mask image restricts the pixels; bit 1, heal (integrate.comp)
+  uint flags;                  // fusion: bit 0, a mask image restricts the pixels; bit 1, heal; bit 2, fuse free space in every brick (integrate.comp)
 };
 SLAMM_CHECK_OFFSET(TsdfViewPush, camera_from_volume, 0);
 SLAMM_CHECK_OFFSET(TsdfViewPush, intrinsics, 48);
@@ -48,9 +48,10 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 // surfaces seen at grazing angles keep a full truncation band; the scale stops at this cosine,
 // so the band behind a surface reaches at most mu / SLAMM_MIN_SDF_COS along the ray.
 #define SLAMM_MIN_SDF_COS 0.2
-// Set on a culled brick's id in the brick list when the brick held a surface before the frame:
-// only then does fusion update the free space in it (integrate.comp).
-#define SLAMM_BRICK_HELD_SURFACE 0x80000000u
+// Set on a culled brick's id in the brick list when fusion updates the free space in it: the
+// brick held a surface before the frame, or the volume fuses free space everywhere (flags bit
+// 2; integrate.comp).
+#define SLAMM_BRICK_FUSES_FREE_SPACE 0x80000000u
 // Depth tiles of 16x16 pixels summarise a frame for brick culling.
 #define SLAMM_DEPTH_TILE 16
 // Ray casting starts and stops each tile of 8x8 rays within the depths of the surface bricks

@@ -102,13 +102,13 @@ class TsdfFusionGpu : public test::GpuTest {
   // window has a margin around the object), since a voxel takes its colour from the pixel of
   // the nearest surface point, which may lie a truncation band beside its own pixel.
   void check(int n, const Image<std::uint32_t>* mask, const PixelWindow* window = nullptr,
-             MaskUse use = MaskUse::contribute) {
+             MaskUse use = MaskUse::contribute, bool all_free_space = false) {
     if (window) integrator.set_window(in_window(kK, *window));
     // A 1.2 m volume about 1.3 m in front of the camera, randomly turned, partly outside the view.
     const Pose world_from_camera = random_pose(rng, 0.3, 0.05);
     Pose world_from_volume = world_from_camera * Eigen::Translation3d(-0.5, -0.6, 0.7) * random_pose(rng, 0.4, 0.0);
     const TsdfGrid before = random_grid(rng, n, 1.2, world_from_volume);
-    TsdfVolumeConfig config{n, 1.2, world_from_volume, 5.0, 100.0f};
+    TsdfVolumeConfig config{n, 1.2, world_from_volume, 5.0, 100.0f, all_free_space};
     TsdfVolume volume(context(), config);
     volume.upload(context(), before);
     TsdfGrid cpu = before;
@@ -129,7 +129,7 @@ class TsdfFusionGpu : public test::GpuTest {
           }
         }
       }
-      reference::integrate(cpu, depth, normals, rgba, mask, kK, pose, {.heal = use == MaskUse::heal});
+      reference::integrate(cpu, depth, normals, rgba, mask, kK, pose, {.heal = use == MaskUse::heal, .all_free_space = all_free_space});
       const PixelWindow all = window ? *window : full_window(kK);
       const auto d = device_from(crop(depth, all), "depth");
       const auto nb = device_from(crop(normals, all), "normals");
@@ -165,6 +165,10 @@ class TsdfFusionGpu : public test::GpuTest {
 };
 
 TEST_F(TsdfFusionGpu, MatchesReferenceOnRandomVolumesAndFrames) { check(64, nullptr); }
+
+TEST_F(TsdfFusionGpu, FusingFreeSpaceEverywhereMatchesTheReference) {
+  check(64, nullptr, nullptr, MaskUse::contribute, true);
+}
 
 TEST_F(TsdfFusionGpu, MaskRestrictsThePixelsThatContribute) {
   Image<std::uint32_t> mask(kW, kH);
