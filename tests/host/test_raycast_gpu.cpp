@@ -6,11 +6,13 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <optional>
 #include <random>
 
 #include "engine/stream.h"
+#include "engine/transfer.h"
 #include "host/core/gpu_image.h"
 #include "host/core/pixel_window.h"
 #include "host/slam/preprocess_reference.h"
@@ -142,6 +144,43 @@ TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
     // A ray grazing a silhouette may take one more or one fewer voxel step on one side.
     EXPECT_LE(bad, cpu.depth.size() / 200) << bad << " pixels differ (trial " << trial << ")";
   }
+}
+
+TEST_F(RaycastGpu, EveryHitOfTheReferenceLiesInItsTilesRayRange) {
+  // ray_ranges.comp: a ray starts at its tile's near and stops at its far, so every surface the
+  // reference's full march finds must lie inside that range; the ranges must also be tighter
+  // than the volume (a tile with no surface brick, or one that starts its rays deeper in).
+  std::optional<TsdfVolume> volume;
+  const TsdfGrid grid = random_volume(volume);
+  const Pose pose = random_camera();
+  RaycastMaps maps(context(), kK);
+  engine::Stream s(context());
+  s.begin();
+  raycaster.record(s, *volume, maps, pose);
+  s.submit_and_wait();
+  const int tiles_x = (kW + SLAMM_RAY_TILE - 1) / SLAMM_RAY_TILE, tiles_y = (kH + SLAMM_RAY_TILE - 1) / SLAMM_RAY_TILE;
+  const auto tiles = static_cast<std::size_t>(tiles_x * tiles_y);
+  const auto bits = engine::download<std::uint32_t>(context(), maps.ray_ranges, 2 * tiles);
+  const auto as_float = [](std::uint32_t b) { return std::bit_cast<float>(b); };
+  const auto cpu = reference::raycast(grid, kK, pose);
+  const auto slack = static_cast<float>(0.5 * grid.voxel_size);
+  std::size_t hits = 0, outside = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const float d = cpu.depth.at(x, y);
+      if (d <= 0.0f) continue;
+      ++hits;
+      const auto t = static_cast<std::size_t>((y / SLAMM_RAY_TILE) * tiles_x + x / SLAMM_RAY_TILE);
+      outside += d < as_float(bits[t]) - slack || d > as_float(bits[tiles + t]) + slack;
+    }
+  }
+  ASSERT_GT(hits, static_cast<std::size_t>(kW * kH / 6));
+  EXPECT_EQ(outside, 0u) << "of " << hits << " hits";
+  std::size_t narrower = 0;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    narrower += !(as_float(bits[tiles + t]) - as_float(bits[t]) >= static_cast<float>(grid.side()));
+  }
+  EXPECT_GT(narrower, tiles / 2) << "the ranges should be tighter than the volume's side";
 }
 
 TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
