@@ -56,14 +56,14 @@ bool keep(uvec3 brick, bool fuses_free_space) {
   const uvec2 tile_lo = uvec2(lo) / SLAMM_DEPTH_TILE, tile_hi = uvec2(hi) / SLAMM_DEPTH_TILE;
   const uvec2 tile_count = (p.image_size + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE;
   if ((tile_hi.x - tile_lo.x + 1) * (tile_hi.y - tile_lo.y + 1) > kMaxTiles) return true;
-  // The farthest depth and the most grazing normal over the tiles, taken apart: one voxel's
-  // depth and normal may come from pixels in different tiles.
+  // The nearest front, the farthest depth and the most grazing normal over the tiles, taken
+  // apart: a voxel's depth and normal may come from pixels in different tiles.
   float front = 1e30, far = 0.0, along = 1.0;
   for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
     for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
       const vec4 t = tiles[ty * tile_count.x + tx];
       if (t.y > 0.0) {
-        front = min(front, t.w);
+        front = min(front, t.x);
         far = max(far, t.y);
         along = min(along, t.z);
       }
@@ -73,7 +73,7 @@ bool keep(uvec3 brick, bool fuses_free_space) {
   const float margin = 1.0 / p.intrinsics.x + 1.0 / p.intrinsics.y;
   const float behind = p.truncation / max(along - margin, SLAMM_MIN_SDF_COS);
   if (z_min > far + behind) return false;
-  // In front of every pixel's band (the tiles' fourth value, see depth_tiles.comp) each voxel's
+  // In front of every pixel's band (the tiles' front, see depth_tiles.comp) each voxel's
   // signed distance is at least mu: fused, it would be free space.
   return fuses_free_space || z_max + 1e-4 > front;
 }

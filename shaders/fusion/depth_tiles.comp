@@ -1,13 +1,13 @@
 #version 460
-// Summarises a metric depth image for brick culling: per 16x16 tile, the nearest and the
-// farthest valid depth and the smallest |n . ray| of its valid pixels, the factor F turns a
-// depth difference into a signed distance with (see integrate.comp): the band behind a surface
-// that fusion updates is mu / that factor deep, 1-2 mu on surfaces facing the camera and 5 mu
-// only where they are seen at a grazing angle. Fourth, the nearest depth at which a voxel may
-// still be in front of a pixel's band rather than in free space: d - mu - mu / factor, the
-// least over the tile; a voxel's depth is the pixel's, or interpolated between four pixels that
-// agree within mu, so at least d - mu, and its factor at least the pixel's less the change of
-// the ray across half a pixel. (0, 0, 1, 0) when the tile has no valid depth.
+// Summarises a metric depth image for brick culling, per 16x16 tile: (front, far, along, 0).
+// far is the farthest valid depth and along the smallest |n . ray| of its valid pixels, the
+// factor F turns a depth difference into a signed distance with (see integrate.comp): the band
+// behind a surface that fusion updates is mu / that factor deep, 1-2 mu on surfaces facing the
+// camera and 5 mu only where they are seen at a grazing angle. front is the nearest depth at
+// which a voxel may still be in front of a pixel's band rather than in free space: d - mu -
+// mu / factor, the least over the tile; a voxel's depth is the pixel's, or interpolated between
+// four pixels that agree within mu, so at least d - mu, and its factor at least the pixel's
+// less the change of the ray across half a pixel. (0, 0, 1, 0) when the tile has no valid depth.
 // With a mask (flags bit 0) a pixel counts only within one pixel of a pixel the mask lets
 // through: integrate.comp gates a voxel by its nearest pixel and interpolates depth from the
 // 2x2 cell around its projection, so a tile of masked-out pixels updates nothing and its depth
@@ -42,13 +42,12 @@ void main() {
   const uvec2 lo = tile * SLAMM_DEPTH_TILE;
   const uvec2 hi = min(lo + SLAMM_DEPTH_TILE, p.image_size);
   const float margin = 1.0 / p.intrinsics.x + 1.0 / p.intrinsics.y;
-  float near = 1e30, far = 0.0, along = 1.0, front = 1e30;
+  float far = 0.0, along = 1.0, front = 1e30;
   for (uint y = lo.y; y < hi.y; ++y) {
     for (uint x = lo.x; x < hi.x; ++x) {
       const uint i = y * p.image_size.x + x;
       const float d = depth[i];
       if (d > 0.0 && readable(x, y)) {
-        near = min(near, d);
         far = max(far, d);
         const vec4 n = normal[i];
         const vec3 ray = vec3((float(x) - p.intrinsics.z) / p.intrinsics.x, (float(y) - p.intrinsics.w) / p.intrinsics.y, 1.0);
@@ -59,5 +58,5 @@ void main() {
       }
     }
   }
-  tiles[tile.y * count.x + tile.x] = far > 0.0 ? vec4(near, far, along, front) : vec4(0.0, 0.0, 1.0, 0.0);
+  tiles[tile.y * count.x + tile.x] = far > 0.0 ? vec4(front, far, along, 0.0) : vec4(0.0, 0.0, 1.0, 0.0);
 }

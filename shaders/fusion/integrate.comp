@@ -18,7 +18,8 @@
 // would only count how often empty space was seen empty. Unobserved voxels read as free space
 // anyway. This lets culling drop the bricks in front of the band, most of the view frustum. With
 // flags bit 2 free space is fused everywhere (KinectFusion): objects' models, where a weight of
-// free space seen around the object keeps a frame fused a little off from growing a copy. With flags bit 0 set, only pixels whose mask is non-zero contribute.
+// free space seen around the object keeps a frame fused a little off from growing a copy.
+// With flags bit 0 set, only pixels whose mask is non-zero contribute.
 // With bit 1 too (healing S_0 after something moved), a mask value of 2 marks a pixel where the
 // scene changed: the voxels it updates forget what they held (W = 0, colour weight 0) and take
 // this frame's measurement, so the surface an object left is gone in one frame rather than

@@ -31,8 +31,6 @@ float huber_weight(float r) {
   return a <= p.huber ? 1.0 : p.huber / a;
 }
 
-// Reference intensity at a sub-pixel position, bilinear over four valid pixels; false when any
-// of them has no model surface.
 float bilinear(float top_left, float top_right, float bottom_left, float bottom_right, vec2 f) {
   return mix(mix(top_left, top_right, f.x), mix(bottom_left, bottom_right, f.x), f.y);
 }
@@ -66,6 +64,10 @@ bool sample_ref_cross(vec2 uv, out float centre, out vec2 difference) {
   return true;
 }
 
+// The 29 partial sums in named vectors with constant indices: a float[29] indexed in a loop
+// became per-lane scratch memory on lavapipe and cost more than half of the whole reduction.
+// Layout (SLAMM_ICP_TERMS): J^T W J upper triangle row by row (0-20), J^T W r (21-26), the
+// weighted squared error (27), the inlier count (28).
 struct Sums {
   vec4 s0, s1, s2, s3, s4, s5, s6;
   float count;
