@@ -1,6 +1,7 @@
 // slamm: the command-line entry point. Every failure ends here as one line on stderr and a
 // non-zero exit status; libraries throw, they never exit.
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int verbose = 0;
   app.add_flag("-v,--verbose", verbose, "Log details to stderr (-vv: per-iteration tracking)");
+  // spdlog's default logger writes to stdout, where the progress line and the summary go.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("slamm"));
   app.parse_complete_callback([&] {
     spdlog::set_level(verbose >= 2 ? spdlog::level::trace : verbose == 1 ? spdlog::level::debug : spdlog::level::warn);
   });
