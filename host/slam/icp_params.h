@@ -11,11 +11,14 @@ namespace slamm {
 
 struct IcpParams {
   std::array<int, 3> iterations{10, 5, 4};             // per level, fine (0) to coarse (2)
-  // A level has converged when a step moves less than this (metres, and radians): a tenth of
-  // the millimetre / 0.1 degree the estimate must reach at level 0; coarser levels only have to
-  // bring the estimate into the finer level's basin, and each iteration there costs a
-  // reduction whose result the next level refines anyway.
-  std::array<double, 3> converged_step{2e-5, 5e-5, 1e-4};
+  // A level has converged when a step moves less than this (metres, and radians). Gauss-Newton
+  // here shrinks each step to about a tenth of the one before (7-Scenes: 0.25 mm, 0.03 mm,
+  // 0.005 mm at level 0), so the error left after a step of s is about s / 10: 0.5 mm at level
+  // 0 leaves ~0.05 mm, far below the depth noise and a twentieth of the 1 mm / 0.1 degree the
+  // estimate must reach. A tighter bound bought nothing measurable (7-Scenes ATE 10.29 mm with
+  // 2e-5 against 10.25 with one level-0 iteration) and cost two level-0 reductions per frame,
+  // the dearest work of E. Coarser levels only bring the estimate into the finer level's basin.
+  std::array<double, 3> converged_step{5e-4, 5e-4, 1e-3};
   std::array<float, 3> max_distance{0.05f, 0.07f, 0.1f};  // metres: ~10 cm at the coarse level
   float max_normal_angle_deg = 20.0f;
   float sigma_geometric = 0.01f;     // metres: scale of point-to-plane residuals

@@ -66,6 +66,7 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
     for (int it = 0; it < params_.iterations[l]; ++it) {
       const IcpSystem system = reduce(s, live[l], ref[l], level, ref_from_live, &result.gpu_ms);
       ++result.iterations;
+      ++result.level_iterations[l];
       if (system.inliers < params_.min_inliers) {
         result.failure = fmt::format("too few inliers ({:.0f}) at level {}", system.inliers, level);
         return result;

@@ -34,7 +34,8 @@ struct TrackResult {
   double inlier_ratio = 0;                  // level-0 inliers / level-0 pixels
   double inliers = 0;                       // level-0 inliers
   double rms_error = 0;                     // scaled residuals, level 0, last iteration
-  int iterations = 0;
+  int iterations = 0;                       // reductions, all levels
+  std::array<int, 3> level_iterations{};    // reductions per level, fine (0) to coarse (2)
   double gpu_ms = 0;                        // device time of the reductions
 };
 

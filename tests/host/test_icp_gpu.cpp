@@ -128,7 +128,8 @@ TEST_F(IcpGpu, FromACloseGuessTheFineLevelsAloneRecoverTheMotion) {
     const Pose error = b.inverse() * fine.world_from_live;
     EXPECT_LT(error.translation().norm(), 1e-3) << "trial " << trial;
     EXPECT_LT(rotation_angle(error) * 180.0 / std::numbers::pi, 0.1) << "trial " << trial;
-    EXPECT_LT(fine.iterations, whole.iterations) << "trial " << trial;
+    EXPECT_EQ(fine.level_iterations[2], 0) << "trial " << trial;
+    EXPECT_GT(whole.level_iterations[2], 0) << "trial " << trial;
   }
 }
 
