@@ -135,6 +135,7 @@ struct Sampler {
     }
     return total >= 0.25f ? std::pair{value / total, true} : std::pair{1.0f, false};
   }
+  // Trilinear colour over the coloured voxels of the cell inside the volume (tsdf_gradient()).
   glm::vec3 colour(const glm::vec3& pos) const {
     const glm::vec3 q = pos - 0.5f;
     const glm::ivec3 base(glm::floor(q));
@@ -143,7 +144,8 @@ struct Sampler {
     float total = 0.0f;
     for (int i = 0; i < 8; ++i) {
       const glm::ivec3 o(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-      const glm::ivec3 c = glm::clamp(base + o, glm::ivec3(0), glm::ivec3(g.n - 1));
+      const glm::ivec3 c = base + o;
+      if (c.x < 0 || c.y < 0 || c.z < 0 || c.x >= g.n || c.y >= g.n || c.z >= g.n) continue;
       const glm::vec4 rgbw = glm::unpackUnorm4x8(g.rgba[g.index(c.x, c.y, c.z)]);
       if (rgbw.w <= 0.0f) continue;
       const glm::vec3 w = glm::mix(1.0f - f, f, glm::vec3(o));

@@ -35,12 +35,20 @@ vec2 tsdf_trilinear(Voxels volume, vec3 pos, uint n) {
   return total >= 0.25 ? vec2(value / total, 1.0) : vec2(1.0, 0.0);
 }
 
-// Voxel c as tsdf_trilinear counts it: (tsdf, 1) where observed, (0, 0) outside or unobserved.
-vec2 counted_voxel(Voxels volume, ivec3 c, uint n) {
-  if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return vec2(0.0);
-  const vec2 fw = voxel_tsdf(volume.v[voxel_index(c, n)]);
+// Voxel c, or all-zero (unobserved, no colour) outside the volume.
+uvec2 voxel_or_empty(Voxels volume, ivec3 c, uint n) {
+  if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return uvec2(0u);
+  return volume.v[voxel_index(c, n)];
+}
+
+// (tsdf, 1) of an observed voxel, (0, 0) of an unobserved one: as tsdf_trilinear counts it.
+vec2 counted(uvec2 voxel) {
+  const vec2 fw = unpackHalf2x16(voxel.x);
   return fw.y > 0.0 ? vec2(fw.x, 1.0) : vec2(0.0);
 }
+
+// Voxel c as tsdf_trilinear counts it: (tsdf, 1) where observed, (0, 0) outside or unobserved.
+vec2 counted_voxel(Voxels volume, ivec3 c, uint n) { return counted(voxel_or_empty(volume, c, n)); }
 
 // Bilinear blend of four counted voxels: a at (0, 0), b at (1, 0), c at (0, 1), d at (1, 1).
 vec2 blend4(vec2 a, vec2 b, vec2 c, vec2 d, vec2 f) { return mix(mix(a, b, f.x), mix(c, d, f.x), f.y); }
@@ -54,19 +62,37 @@ vec2 voxel_face(Voxels volume, ivec3 o, ivec3 u, ivec3 v, vec2 f, uint n) {
 // What tsdf_trilinear returns for a blended (sum of w tsdf, sum of w) over observed voxels.
 float trusted_tsdf(vec2 s) { return s.y >= 0.25 ? s.x / s.y : 1.0; }
 
+// Trilinear colour at the cell fractions f of the cell's eight voxels (index bit 0: +x, bit 1:
+// +y, bit 2: +z), over those with colour weight > 0.
+vec3 cell_colour(const uvec2 cell[8], vec3 f) {
+  vec3 sum = vec3(0.0);
+  float total = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    const vec4 rgbw = unpackUnorm4x8(cell[i].y);
+    if (rgbw.w <= 0.0) continue;
+    const vec3 w = mix(1.0 - f, f, vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+    sum += w.x * w.y * w.z * rgbw.rgb;
+    total += w.x * w.y * w.z;
+  }
+  return total > 0.0 ? sum / total : vec3(0.0);
+}
+
 // Central differences of the trilinear tsdf one voxel either way along x, y and z: what six
 // tsdf_trilinear(pos +- e) calls give (the ray caster's normal), from the 32 voxels those
 // samples cover instead of 48 reads. The samples share the cell's fractions; along each axis
 // a sample blends two faces of four voxels, and the cell's own eight give the inner faces.
-vec3 tsdf_gradient(Voxels volume, vec3 pos, uint n) {
+// Those eight also give the trilinear colour at pos, returned in `colour`, so that shading a
+// hit reads 32 voxels rather than 40.
+vec3 tsdf_gradient(Voxels volume, vec3 pos, uint n, out vec3 colour) {
   const vec3 q = pos - 0.5;
   const ivec3 b = ivec3(floor(q));
   const vec3 f = q - vec3(b);
   const ivec3 x = ivec3(1, 0, 0), y = ivec3(0, 1, 0), z = ivec3(0, 0, 1);
-  const vec2 c000 = counted_voxel(volume, b, n), c100 = counted_voxel(volume, b + x, n);
-  const vec2 c010 = counted_voxel(volume, b + y, n), c110 = counted_voxel(volume, b + x + y, n);
-  const vec2 c001 = counted_voxel(volume, b + z, n), c101 = counted_voxel(volume, b + x + z, n);
-  const vec2 c011 = counted_voxel(volume, b + y + z, n), c111 = counted_voxel(volume, b + x + y + z, n);
+  uvec2 cell[8];
+  for (int i = 0; i < 8; ++i) cell[i] = voxel_or_empty(volume, b + ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1), n);
+  colour = cell_colour(cell, f);
+  const vec2 c000 = counted(cell[0]), c100 = counted(cell[1]), c010 = counted(cell[2]), c110 = counted(cell[3]);
+  const vec2 c001 = counted(cell[4]), c101 = counted(cell[5]), c011 = counted(cell[6]), c111 = counted(cell[7]);
   const vec2 x0 = blend4(c000, c010, c001, c011, f.yz), x1 = blend4(c100, c110, c101, c111, f.yz);
   const vec2 y0 = blend4(c000, c100, c001, c101, f.xz), y1 = blend4(c010, c110, c011, c111, f.xz);
   const vec2 z0 = blend4(c000, c100, c010, c110, f.xy), z1 = blend4(c001, c101, c011, c111, f.xy);
@@ -76,26 +102,6 @@ vec3 tsdf_gradient(Voxels volume, vec3 pos, uint n) {
   return vec3(trusted_tsdf(mix(x1, x_above, f.x)) - trusted_tsdf(mix(x_below, x0, f.x)),
               trusted_tsdf(mix(y1, y_above, f.y)) - trusted_tsdf(mix(y_below, y0, f.y)),
               trusted_tsdf(mix(z1, z_above, f.z)) - trusted_tsdf(mix(z_below, z0, f.z)));
-}
-
-// Trilinear colour of the observed voxels around pos (weighted by colour weight > 0).
-vec3 colour_trilinear(Voxels volume, vec3 pos, uint n) {
-  const vec3 q = pos - 0.5;
-  const ivec3 base = ivec3(floor(q));
-  const vec3 f = q - vec3(base);
-  vec3 sum = vec3(0.0);
-  float total = 0.0;
-  for (int i = 0; i < 8; ++i) {
-    const ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-    const ivec3 c = clamp(base + o, ivec3(0), ivec3(n - 1));
-    const vec4 rgbw = unpackUnorm4x8(volume.v[voxel_index(c, n)].y);
-    if (rgbw.w <= 0.0) continue;
-    const vec3 w = mix(1.0 - f, f, vec3(o));
-    const float weight = w.x * w.y * w.z;
-    sum += weight * rgbw.rgb;
-    total += weight;
-  }
-  return total > 0.0 ? sum / total : vec3(0.0);
 }
 
 #endif

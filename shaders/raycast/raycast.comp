@@ -130,7 +130,8 @@ void main() {
     return;
   }
   const vec3 hit = origin + t_hit * dir;
-  const vec3 gradient = tsdf_gradient(volume, hit, p.n);
+  vec3 colour;
+  const vec3 gradient = tsdf_gradient(volume, hit, p.n, colour);
   const float g = length(gradient);
   if (g <= 0.0) {
     write_miss(i);
@@ -140,7 +141,6 @@ void main() {
   const vec3 point = ray_c * t_hit;
   const vec3 to_camera = -normalize(point);
   if (dot(n_c, to_camera) < 0.0) n_c = -n_c;
-  const vec3 colour = colour_trilinear(volume, hit, p.n);
 
   depth[i] = t_hit;
   vertex[i] = vec4(point, 1.0);
