@@ -16,6 +16,7 @@ add_library(slamm_test_support STATIC
   support/figures.cpp
   support/gpu_test.cpp
   support/random.cpp
+  support/sphere_grid.cpp
   support/synthetic_sequence.cpp
   support/temp_dir.cpp)
 target_include_directories(slamm_test_support PUBLIC ${PROJECT_SOURCE_DIR})
@@ -71,7 +72,8 @@ slamm_test(test_candidate_verdicts "unit" host/test_candidate_verdicts.cpp)
 # A grasp that loses its object (CommandQueue over the simulated robot: planner and physics).
 slamm_test(test_grasp_drop "unit" host/test_grasp_drop.cpp)
 slamm_test(test_grasp_follower "unit" host/test_grasp_follower.cpp)
-slamm_test(test_mesh_export "unit" host/test_mesh_export.cpp)
+slamm_test(test_marching_cubes "unit" host/test_marching_cubes.cpp)
+slamm_test(test_mesh_files "unit" host/test_mesh_files.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.
 find_program(NODE node)
@@ -97,7 +99,7 @@ set_tests_properties(test_run_cli test_run_workbench test_run_interrupt test_run
 set_tests_properties(test_run_cli test_run_workbench PROPERTIES COST 600)
 set_tests_properties(test_run_recorded PROPERTIES COST 400)
 set_tests_properties(test_run_interrupt PROPERTIES COST 150)
-foreach(t test_mesh_export test_fuse_cli test_run_cli test_run_interrupt test_run_workbench)
+foreach(t test_mesh_files test_fuse_cli test_run_cli test_run_interrupt test_run_workbench)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"
     SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
