@@ -15,7 +15,7 @@
 //    so that no fan diagonal joins two cut edges of one face: such a diagonal could coincide
 //    with the neighbouring cube's diagonal and make an edge shared by four triangles.
 // The result has at most five triangles per case, like the classic table, and every triangle
-// is wound so that its normal points into free space. tests/host/test_mesh_export.cpp checks
+// is wound so that its normal points into free space. tests/host/test_marching_cubes.cpp checks
 // all 256 cases for closed, consistently oriented surfaces.
 #include "host/mesh/marching_cubes_tables.h"
 
