@@ -150,6 +150,7 @@ slamm_robot_test(test_plan_execution "unit" robot/test_plan_execution.cpp)
 target_link_libraries(test_plan_execution PRIVATE slamm_planning)
 # The simulated head camera (host/sim): GPU ray tracing of the scene and the depth noise model.
 slamm_test(test_sim_render_gpu "gpu" host/test_sim_render_gpu.cpp)
+slamm_test(test_sim_depth_noise_gpu "gpu" host/test_sim_depth_noise_gpu.cpp)
 # The paper decal: no physics body, and its pixels unchanged by a poke of the object nearest it.
 slamm_test(test_sim_decal_gpu "gpu" host/test_sim_decal_gpu.cpp)
 # The robot's self-mask for motion verification, rendered from its joint state.
