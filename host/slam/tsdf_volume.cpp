@@ -107,11 +107,13 @@ TsdfGrid TsdfVolume::download(engine::Context& context) const {
   const int n = config_.resolution;
   TsdfGrid grid(n, voxel_size(), truncation());
   grid.world_from_volume = config_.world_from_volume;
-  const auto raw = engine::download<glm::uvec2>(context, voxels_, grid.count());
+  // The tsdf words, then the colour words (tsdf_voxel.glsl).
+  const auto raw = engine::download<std::uint32_t>(context, voxels_, 2 * grid.count());
   for (int z = 0; z < n; ++z) {
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
-        const glm::uvec2 v = raw[voxel_index(x, y, z, n)];
+        const std::size_t at = voxel_index(x, y, z, n);
+        const glm::uvec2 v(raw[at], raw[grid.count() + at]);
         const glm::vec2 fw = glm::unpackHalf2x16(v.x);
         const std::size_t i = grid.index(x, y, z);
         grid.weight[i] = fw.y;
@@ -126,18 +128,19 @@ TsdfGrid TsdfVolume::download(engine::Context& context) const {
 void TsdfVolume::upload(engine::Context& context, const TsdfGrid& grid) const {
   const int n = config_.resolution;
   if (grid.n != n) throw std::invalid_argument(fmt::format("grid of {}^3 into a volume of {}^3", grid.n, n));
-  std::vector<glm::uvec2> raw(grid.count());
+  std::vector<std::uint32_t> raw(2 * grid.count(), 0u);
   for (int z = 0; z < n; ++z) {
     for (int y = 0; y < n; ++y) {
       for (int x = 0; x < n; ++x) {
         const std::size_t i = grid.index(x, y, z);
-        raw[voxel_index(x, y, z, n)] =
-            grid.weight[i] > 0 ? glm::uvec2(glm::packHalf2x16({grid.tsdf[i], grid.weight[i]}), grid.rgba[i])
-                               : glm::uvec2(0u);
+        if (grid.weight[i] <= 0) continue;
+        const std::size_t at = voxel_index(x, y, z, n);
+        raw[at] = glm::packHalf2x16({grid.tsdf[i], grid.weight[i]});
+        raw[grid.count() + at] = grid.rgba[i];
       }
     }
   }
-  engine::upload<glm::uvec2>(context, voxels_, raw);
+  engine::upload<std::uint32_t>(context, voxels_, raw);
   const auto flags = slamm::brick_flags(grid);
   engine::upload<std::uint32_t>(context, brick_flags_, flags);
 }

@@ -110,9 +110,10 @@ void main() {
   const ivec3 c = ivec3(brick * SLAMM_BRICK + gl_LocalInvocationID);
   Voxels volume = Voxels(p.voxels);
   const uint index = voxel_index(c, p.n);
-  const uvec2 before = volume.v[index];
+  const uvec2 before = voxel_load(volume, index, p.n);
   const uvec2 after = fused(c, before, (entry & SLAMM_BRICK_FUSES_FREE_SPACE) != 0u);
-  if (after != before) volume.v[index] = after;
+  if (after.x != before.x) volume.v[index] = after.x;
+  if (after.y != before.y) volume.v[colour_word(index, p.n)] = after.y;
   const vec2 fw = unpackHalf2x16(after.x);
   if (fw.y > 0.0 && fw.x < 1.0) {
     const uint regions = (bricks + SLAMM_REGION_BRICKS - 1u) / SLAMM_REGION_BRICKS;

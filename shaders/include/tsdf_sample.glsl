@@ -38,17 +38,21 @@ vec2 tsdf_trilinear(Voxels volume, vec3 pos, uint n) {
 // Voxel c, or all-zero (unobserved, no colour) outside the volume.
 uvec2 voxel_or_empty(Voxels volume, ivec3 c, uint n) {
   if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return uvec2(0u);
-  return volume.v[voxel_index(c, n)];
+  return voxel_load(volume, voxel_index(c, n), n);
 }
 
-// (tsdf, 1) of an observed voxel, (0, 0) of an unobserved one: as tsdf_trilinear counts it.
-vec2 counted(uvec2 voxel) {
-  const vec2 fw = unpackHalf2x16(voxel.x);
+// (tsdf, 1) of an observed voxel's tsdf word, (0, 0) of an unobserved one: as tsdf_trilinear
+// counts it.
+vec2 counted(uint tsdf_word) {
+  const vec2 fw = unpackHalf2x16(tsdf_word);
   return fw.y > 0.0 ? vec2(fw.x, 1.0) : vec2(0.0);
 }
 
 // Voxel c as tsdf_trilinear counts it: (tsdf, 1) where observed, (0, 0) outside or unobserved.
-vec2 counted_voxel(Voxels volume, ivec3 c, uint n) { return counted(voxel_or_empty(volume, c, n)); }
+vec2 counted_voxel(Voxels volume, ivec3 c, uint n) {
+  if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return vec2(0.0);
+  return counted(volume.v[voxel_index(c, n)]);
+}
 
 // Bilinear blend of four counted voxels: a at (0, 0), b at (1, 0), c at (0, 1), d at (1, 1).
 vec2 blend4(vec2 a, vec2 b, vec2 c, vec2 d, vec2 f) { return mix(mix(a, b, f.x), mix(c, d, f.x), f.y); }
@@ -91,8 +95,10 @@ vec3 tsdf_gradient(Voxels volume, vec3 pos, uint n, out vec3 colour) {
   uvec2 cell[8];
   for (int i = 0; i < 8; ++i) cell[i] = voxel_or_empty(volume, b + ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1), n);
   colour = cell_colour(cell, f);
-  const vec2 c000 = counted(cell[0]), c100 = counted(cell[1]), c010 = counted(cell[2]), c110 = counted(cell[3]);
-  const vec2 c001 = counted(cell[4]), c101 = counted(cell[5]), c011 = counted(cell[6]), c111 = counted(cell[7]);
+  const vec2 c000 = counted(cell[0].x), c100 = counted(cell[1].x);
+  const vec2 c010 = counted(cell[2].x), c110 = counted(cell[3].x);
+  const vec2 c001 = counted(cell[4].x), c101 = counted(cell[5].x);
+  const vec2 c011 = counted(cell[6].x), c111 = counted(cell[7].x);
   const vec2 x0 = blend4(c000, c010, c001, c011, f.yz), x1 = blend4(c100, c110, c101, c111, f.yz);
   const vec2 y0 = blend4(c000, c100, c001, c101, f.xz), y1 = blend4(c010, c110, c011, c111, f.xz);
   const vec2 z0 = blend4(c000, c100, c010, c110, f.xy), z1 = blend4(c001, c101, c011, c111, f.xy);

@@ -1,10 +1,13 @@
 // Voxel storage of a TSDF volume, reached through its buffer device address so that one code
 // path serves 64^3 and 512^3 (1 GiB, beyond any storage-buffer binding on lavapipe).
 //
-// A voxel is 8 bytes: x = packHalf2x16(tsdf, weight), y = packUnorm4x8(r, g, b, colour weight/255).
-// All-zero is "never observed" (weight 0): a volume is cleared with vkCmdFillBuffer(0), and
-// readers treat weight 0 as free space (tsdf 1). Voxels are stored brick-major: the 512 voxels
-// of each 8^3 brick are contiguous. host/slam/tsdf_reference.cpp mirrors every function here.
+// A voxel is two words, x = packHalf2x16(tsdf, weight) and y = packUnorm4x8(r, g, b, colour
+// weight/255), kept in two arrays of n^3 words: the tsdf words, then the colour words. Ray
+// casting reads almost only tsdf words and is bound by those reads; apart, a cache line holds
+// twice as many of them. All-zero is "never observed" (weight 0): a volume is cleared with
+// vkCmdFillBuffer(0), and readers treat weight 0 as free space (tsdf 1). Voxels are stored
+// brick-major: the 512 voxels of each 8^3 brick are contiguous in each array.
+// host/slam/tsdf_reference.cpp mirrors every function here.
 #ifndef SLAMM_TSDF_VOXEL_GLSL
 #define SLAMM_TSDF_VOXEL_GLSL
 
@@ -13,7 +16,7 @@
 
 #include "tsdf_push.h"
 
-layout(buffer_reference, std430, buffer_reference_align = 8) buffer Voxels { uvec2 v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) buffer Voxels { uint v[]; };
 
 uint voxel_index(ivec3 c, uint n) {
   const uint bricks = n / SLAMM_BRICK;
@@ -23,9 +26,16 @@ uint voxel_index(ivec3 c, uint n) {
          (l.z * SLAMM_BRICK + l.y) * SLAMM_BRICK + l.x;
 }
 
-// (tsdf, weight); weight 0 reads as free space.
-vec2 voxel_tsdf(uvec2 voxel) {
-  const vec2 fw = unpackHalf2x16(voxel.x);
+// Where voxel `index` of a volume of n^3 keeps its colour word (its tsdf word is v[index]).
+uint colour_word(uint index, uint n) { return n * n * n + index; }
+// Both words of voxel `index`: (tsdf, colour).
+uvec2 voxel_load(Voxels volume, uint index, uint n) {
+  return uvec2(volume.v[index], volume.v[colour_word(index, n)]);
+}
+
+// (tsdf, weight) of a tsdf word; weight 0 reads as free space.
+vec2 voxel_tsdf(uint word) {
+  const vec2 fw = unpackHalf2x16(word);
   return fw.y > 0.0 ? fw : vec2(1.0, 0.0);
 }
 
