@@ -6,10 +6,13 @@
 
 #include "tsdf_voxel.glsl"
 
+// Whether voxel c lies outside a volume of n^3.
+bool outside_volume(ivec3 c, uint n) { return any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n))); }
+
 // Nearest voxel's tsdf (1 outside the volume or where unobserved): for the big marching steps.
 float tsdf_nearest(Voxels volume, vec3 pos, uint n) {
   const ivec3 c = ivec3(floor(pos));
-  if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return 1.0;
+  if (outside_volume(c, n)) return 1.0;
   return voxel_tsdf(volume.v[voxel_index(c, n)]).x;
 }
 
@@ -25,7 +28,7 @@ vec2 tsdf_trilinear(Voxels volume, vec3 pos, uint n) {
   for (int i = 0; i < 8; ++i) {
     const ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
     const ivec3 c = base + o;
-    if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) continue;
+    if (outside_volume(c, n)) continue;
     const vec2 fw = voxel_tsdf(volume.v[voxel_index(c, n)]);
     if (fw.y <= 0.0) continue;
     const vec3 w = mix(1.0 - f, f, vec3(o));
@@ -37,7 +40,7 @@ vec2 tsdf_trilinear(Voxels volume, vec3 pos, uint n) {
 
 // Voxel c, or all-zero (unobserved, no colour) outside the volume.
 uvec2 voxel_or_empty(Voxels volume, ivec3 c, uint n) {
-  if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return uvec2(0u);
+  if (outside_volume(c, n)) return uvec2(0u);
   return voxel_load(volume, voxel_index(c, n), n);
 }
 
@@ -50,7 +53,7 @@ vec2 counted(uint tsdf_word) {
 
 // Voxel c as tsdf_trilinear counts it: (tsdf, 1) where observed, (0, 0) outside or unobserved.
 vec2 counted_voxel(Voxels volume, ivec3 c, uint n) {
-  if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return vec2(0.0);
+  if (outside_volume(c, n)) return vec2(0.0);
   return counted(volume.v[voxel_index(c, n)]);
 }
 
