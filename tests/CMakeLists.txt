@@ -80,6 +80,8 @@ find_program(NODE node)
 slamm_test(test_cli "e2e" e2e/test_cli.cpp)
 slamm_test(test_bench_cli "e2e,slow" e2e/test_bench_cli.cpp)
 slamm_test(test_fuse_cli "e2e" e2e/test_fuse_cli.cpp)
+# The real data set with defaults (~30 s): issue 3's tracking bar.
+slamm_test(test_fuse_real "e2e,slow" e2e/test_fuse_real.cpp)
 slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 # The whole loop on the default scene: minutes of simulated exploring and poking.
 slamm_test(test_run_cli "e2e,slow" e2e/test_run_cli.cpp)

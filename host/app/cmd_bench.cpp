@@ -104,7 +104,7 @@ void run(const Options& o) {
   const TsdfIntegrator integrator(context, k);
   const Raycaster raycaster(context), raycaster_every_brick(context, false);
   const IcpTracker tracker(context, k);
-  const ReferencePyramid reference(context, k, PreprocessParams{});
+  ReferencePyramid reference(context, k, PreprocessParams{});
   std::map<int, std::uint32_t> kept_bricks;  // what fusion's culling kept, per resolution
   for (const int n : o.resolutions) {
     const std::string tag = fmt::format("_{}", n);
@@ -133,14 +133,25 @@ void run(const Options& o) {
     samples.measure(stream, o, tag + "_in_reference", "reference_pyramid" + tag, [&](engine::Stream& s) {
       reference.record(s, raycaster, volume, Pose::Identity());
     });
+    // The scene's E (SceneSlamConfig): cast at level 1, level 2 derived from it.
+    samples.measure(stream, o, tag + "_in_reference_L1", "reference_pyramid_L1" + tag, [&](engine::Stream& s) {
+      reference.record(s, raycaster, volume, Pose::Identity(), {}, 1);
+    });
     // One Gauss-Newton iteration of E at level 0 (a frame takes up to 10 + 5 + 4).
     const auto& l0 = pre.level(0);
     const TrackingLevel live{&l0.vertex, &l0.normal, &l0.intensity, l0.intrinsics};
     const TrackingLevel ref{&maps[0].vertex, &maps[0].normal, &maps[0].intensity, maps[0].intrinsics};
+    const auto& l1 = pre.level(1);
+    const TrackingLevel live1{&l1.vertex, &l1.normal, &l1.intensity, l1.intrinsics};
+    const TrackingLevel ref1{&maps[1].vertex, &maps[1].normal, &maps[1].intensity, maps[1].intrinsics};
     for (int run = 0; run < o.warmup + o.runs; ++run) {
-      double ms = 0;
-      tracker.reduce(stream, live, ref, 0, Pose::Identity(), &ms);
-      if (run >= o.warmup) samples.values_for("track_iteration_L0" + tag).push_back(ms);
+      double ms0 = 0, ms1 = 0;
+      tracker.reduce(stream, live, ref, 0, Pose::Identity(), &ms0);
+      tracker.reduce(stream, live1, ref1, 1, Pose::Identity(), &ms1);
+      if (run >= o.warmup) {
+        samples.values_for("track_iteration_L0" + tag).push_back(ms0);
+        samples.values_for("track_iteration_L1" + tag).push_back(ms1);
+      }
     }
   }
   nlohmann::json report;

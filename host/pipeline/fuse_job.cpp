@@ -48,7 +48,7 @@ void run_fuse(const FuseOptions& o) {
 
   std::vector<io::StampedPose> trajectory;
   std::vector<std::optional<Pose>> truth;
-  std::vector<double> preprocess_ms, track_ms, integrate_ms, raycast_ms, frame_ms;
+  std::vector<double> preprocess_ms, track_ms, integrate_ms, raycast_ms, frame_ms, figure_ms;
   std::size_t failures = 0;
   const bool tty = isatty(fileno(stdout)) != 0;
   const auto start = std::chrono::steady_clock::now();
@@ -82,7 +82,11 @@ void run_fuse(const FuseOptions& o) {
     raycast_ms.push_back(r.raycast_ms);
     frame_ms.push_back(r.frame_ms);
     if (i % static_cast<std::size_t>(o.raycast_every) == 0) {
-      const auto view = read_back(context, slam.virtual_view());
+      // E's reference is cast at its finest level (SceneSlamConfig); the full-resolution
+      // figure is cast for the figure, and timed apart from the frame.
+      double ms = 0;
+      const auto view = read_back(context, slam.virtual_view(&ms));
+      figure_ms.push_back(ms);
       io::write_image_atomic(o.out / "raycast" / fmt::format("{:06d}.png", i), io::intensity_preview(view.gray));
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -112,7 +116,7 @@ void run_fuse(const FuseOptions& o) {
   metrics["mesh_triangles"] = mesh.indices.size() / 3;
   metrics["ms"] = {{"preprocess", summary_json(preprocess_ms)}, {"track", summary_json(track_ms)},
                    {"integrate", summary_json(integrate_ms)},   {"raycast", summary_json(raycast_ms)},
-                   {"frame_total", summary_json(frame_ms)}};
+                   {"frame_total", summary_json(frame_ms)}, {"figure_raycast", summary_json(figure_ms)}};
   if (dataset->has_ground_truth()) {
     std::vector<Pose> estimate;
     for (const auto& stamped : trajectory) estimate.push_back(stamped.pose);

@@ -25,16 +25,16 @@ MotionWatch::MotionWatch(engine::Context& context, const Intrinsics& intrinsics,
       robot_mask_(intrinsics.width, intrinsics.height, 0),
       stream_(context) {}
 
-MotionSegmentation MotionWatch::observe(const SceneSlam& slam, const robot::RobotState& joints) {
+MotionSegmentation MotionWatch::observe(SceneSlam& slam, const robot::RobotState& joints) {
   if (!self_mask_) throw std::logic_error("MotionWatch::observe: made without a robot");
   robot_mask_ = self_mask_->render(joints, slam.pose());
   upload_image(context_, exclude_, robot_mask_);
   return detect(slam, &exclude_);
 }
 
-MotionSegmentation MotionWatch::observe(const SceneSlam& slam) { return detect(slam, nullptr); }
+MotionSegmentation MotionWatch::observe(SceneSlam& slam) { return detect(slam, nullptr); }
 
-MotionSegmentation MotionWatch::detect(const SceneSlam& slam, const engine::Buffer* exclude) {
+MotionSegmentation MotionWatch::detect(SceneSlam& slam, const engine::Buffer* exclude) {
   stream_.begin();
   detector_.record(stream_, slam.virtual_view(), slam.live().raw_metres(), slam.live().level(0).intensity, exclude);
   stream_.submit_and_wait();

@@ -24,9 +24,9 @@ class MotionWatch {
 
   // The motion regions of SceneSlam's last frame, with the robot (at `joints`, seen from the
   // frame's pose) left out.
-  MotionSegmentation observe(const SceneSlam& slam, const robot::RobotState& joints);
+  MotionSegmentation observe(SceneSlam& slam, const robot::RobotState& joints);
   // The same without a robot (the constructor without one).
-  MotionSegmentation observe(const SceneSlam& slam);
+  MotionSegmentation observe(SceneSlam& slam);
 
   double gpu_ms() const noexcept { return gpu_ms_; }  // of the last observe
   // The robot's self-mask of the last observe (1 = robot).
@@ -41,7 +41,7 @@ class MotionWatch {
   engine::Stream stream_;
   double gpu_ms_ = 0;
 
-  MotionSegmentation detect(const SceneSlam& slam, const engine::Buffer* exclude);
+  MotionSegmentation detect(SceneSlam& slam, const engine::Buffer* exclude);
 };
 
 // SceneSlam::heal_frame's mask once a manipulation is over: 2 (forget and take this frame)

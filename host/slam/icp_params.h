@@ -10,7 +10,7 @@
 namespace slamm {
 
 struct IcpParams {
-  std::array<int, 3> iterations{10, 5, 4};             // per level, fine (0) to coarse (2)
+  std::array<int, 3> iterations{10, 5, 4};             // per level, fine (0) to coarse (2); 0 skips a level
   // A level has converged when a step moves less than this (metres, and radians). Gauss-Newton
   // here shrinks each step to about a tenth of the one before (7-Scenes: 0.25 mm, 0.03 mm,
   // 0.005 mm at level 0), so the error left after a step of s is about s / 10: 0.5 mm at level
@@ -30,7 +30,7 @@ struct IcpParams {
   // little, so that a direction no term sees (a plain cylinder about its axis) stays put.
   double damping = 0;
   // Failure rules: reported instead of a pose.
-  double min_inlier_ratio = 0.1;     // level-0 inliers / level-0 pixels
+  double min_inlier_ratio = 0.1;     // inliers / pixels, at the finest level that iterates
   int min_inliers = 100;
   double max_translation = 0.15;     // metres per frame
   double max_rotation_deg = 15.0;    // per frame

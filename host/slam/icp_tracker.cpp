@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "slamm_shaders/registry.h"
 
@@ -63,6 +64,9 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
   IcpSystem last;
   for (int level = std::clamp(coarsest_level, 0, 2); level >= 0; --level) {
     const auto l = static_cast<std::size_t>(level);
+    if (params_.iterations[l] > 0 && (ref[l].vertex == nullptr || live[l].vertex == nullptr)) {
+      throw std::logic_error(fmt::format("E iterates at level {}, but its maps were not made", level));
+    }
     for (int it = 0; it < params_.iterations[l]; ++it) {
       const IcpSystem system = reduce(s, live[l], ref[l], level, ref_from_live, &result.gpu_ms);
       ++result.iterations;
@@ -82,13 +86,14 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
                     std::sqrt(system.error / std::max(1.0, system.inliers)), xi->head<3>().norm(),
                     xi->tail<3>().norm(), system.min_eigenvalue_per_inlier());
       last = system;
+      result.finest_level = level;
       const double converged = params_.converged_step[l];
       if (xi->head<3>().norm() < converged && xi->tail<3>().norm() < converged) break;
     }
   }
-  const Intrinsics& k0 = live[0].intrinsics;
+  const Intrinsics& k = live[static_cast<std::size_t>(result.finest_level)].intrinsics;
   result.inliers = last.inliers;
-  result.inlier_ratio = last.inliers / (static_cast<double>(k0.width) * k0.height);
+  result.inlier_ratio = last.inliers / (static_cast<double>(k.width) * k.height);
   result.rms_error = last.inliers > 0 ? std::sqrt(last.error / last.inliers) : 0;
   // Re-projected onto SO(3): this estimate is the next frame's reference pose, and without
   // it rounding in the rotation grows threefold per frame (see orthonormalized()) until the

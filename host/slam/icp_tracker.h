@@ -31,9 +31,11 @@ struct TrackResult {
   bool ok = false;
   Pose world_from_live = Pose::Identity();  // the estimate (the guess when !ok)
   std::string failure;                      // why not ok
-  double inlier_ratio = 0;                  // level-0 inliers / level-0 pixels
-  double inliers = 0;                       // level-0 inliers
-  double rms_error = 0;                     // scaled residuals, level 0, last iteration
+  // Of the finest level that ran (level 0 unless its iterations are 0, see IcpParams):
+  double inlier_ratio = 0;                  // inliers / pixels
+  double inliers = 0;
+  double rms_error = 0;                     // scaled residuals, last iteration
+  int finest_level = 0;
   int iterations = 0;                       // reductions, all levels
   std::array<int, 3> level_iterations{};    // reductions per level, fine (0) to coarse (2)
   double gpu_ms = 0;                        // device time of the reductions

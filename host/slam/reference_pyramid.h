@@ -1,9 +1,11 @@
-// The model as E sees it: the ray cast of the model at level 0, and coarse levels built from
-// that cast by the live frame's own kernels (2x2 block pyramid of depth and intensity, vertex
-// and normal maps from depth) instead of two more ray casts. Marching rays dominates a ray
-// cast's cost, so levels 1 and 2 cast directly cost about a third of level 0 again; built from
-// level 0 they cost a few milliseconds, and the coarse levels compare like with like with the
-// live pyramid, which is made the same way.
+// The model as E sees it: the ray cast of the model at one level (0, full resolution, unless
+// E skips the fine levels), and the coarser levels built from that cast by the live frame's own
+// kernels (2x2 block pyramid of depth and intensity, vertex and normal maps from depth) instead
+// of more ray casts. Marching rays dominates a ray cast's cost, so levels 1 and 2 cast directly
+// cost about a third of level 0 again; built from level 0 they cost a few milliseconds, and the
+// coarse levels compare like with like with the live pyramid, which is made the same way. When
+// E does not iterate at level 0 (the scene, SceneSlamConfig) the cast is made at level 1: a
+// quarter of the rays.
 #pragma once
 
 #include <vector>
@@ -26,16 +28,19 @@ class ReferencePyramid {
   // params: the live frame's preprocess parameters (levels, depth jump, normal rules).
   ReferencePyramid(engine::Context& context, const Intrinsics& level0, const PreprocessParams& params);
 
-  // Casts the volume from world_from_camera at level 0 and derives the coarse levels.
+  // Casts the volume from world_from_camera at `cast_level` and derives the coarser levels.
   void record(engine::Stream& stream, const Raycaster& raycaster, const TsdfVolume& volume,
-              const Pose& world_from_camera, ViewRange range = {}) const;
+              const Pose& world_from_camera, ViewRange range = {}, int cast_level = 0);
 
   // Casts into a window of the camera from now on (see Preprocessor::set_window).
   void set_window(const Intrinsics& window);
 
+  // The levels of the last record(); those finer than its cast level have no maps (null).
   TrackingPyramid tracking() const;
-  // Level 0, the full-resolution virtual view (depth, colour, Phong gray for figures).
-  const RaycastMaps& level0() const noexcept { return cast_; }
+  int cast_level() const noexcept { return cast_level_; }
+  // Level 0, the full-resolution virtual view (depth, colour, Phong gray for figures): the last
+  // cast when cast_level() is 0, else an older one.
+  const RaycastMaps& level0() const noexcept { return casts_[0]; }
 
  private:
   struct Level {
@@ -44,9 +49,12 @@ class ReferencePyramid {
   };
   PreprocessParams params_;
   PreprocessKernels kernels_;
+  engine::Context& context_;
   Intrinsics capacity_;
-  RaycastMaps cast_;
-  std::vector<Level> coarse_;  // levels 1 .. params.levels - 1
+  Intrinsics window_;
+  std::vector<RaycastMaps> casts_;  // per level; levels above 0 are made when first cast at
+  std::vector<Level> derived_;      // levels 1 .. params.levels - 1, derived from the one above
+  int cast_level_ = 0;
 };
 
 }  // namespace slamm

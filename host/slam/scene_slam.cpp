@@ -32,6 +32,9 @@ SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, con
       heal_mask_(context, static_cast<std::uint64_t>(intrinsics.width) * static_cast<std::uint64_t>(intrinsics.height) * 4u,
                  engine::MemoryIntent::DeviceLocal, "S_0 healing mask"),
       pose_(initial) {
+  while (track_cast_level_ < 2 && config.icp.iterations[static_cast<std::size_t>(track_cast_level_)] == 0) {
+    ++track_cast_level_;
+  }
   stream_.begin();
   volume_.clear(stream_);
   stream_.submit_and_wait();
@@ -76,17 +79,32 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
       integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal,
                          preprocessor_.rgba(), nullptr, pose_, config_.range);
     }
-    reference_.record(stream_, raycaster_, volume_, pose_, config_.range);
+    reference_.record(stream_, raycaster_, volume_, pose_, config_.range, track_cast_level_);
     stream_.submit_and_wait();
     report.integrate_ms = sum_ms(stream_, "integrate");
     report.raycast_ms = sum_ms(stream_, "raycast");
     if (fuse) ++fused_;
   }
+  view_current_ = false;
   report.world_from_camera = pose_;
   cast_pose_.reset();
   ++frames_;
   report.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return report;
+}
+
+const RaycastMaps& SceneSlam::virtual_view(double* gpu_ms) {
+  if (gpu_ms) *gpu_ms = 0;
+  if (reference_.cast_level() == 0) return reference_.level0();
+  if (!view_current_) {
+    if (!view_) view_.emplace(context_, reference_.level0().intrinsics);
+    stream_.begin();
+    raycaster_.record(stream_, volume_, *view_, pose_, config_.range);
+    stream_.submit_and_wait();
+    if (gpu_ms) *gpu_ms = sum_ms(stream_, "raycast");
+    view_current_ = true;
+  }
+  return *view_;
 }
 
 FrameReport SceneSlam::view_frame(const Image<std::uint16_t>& depth, const Image<std::uint32_t>& rgba,

@@ -31,7 +31,11 @@ struct SceneSlamConfig {
   // voxel model their fused signed distances follow the live normals, and the 7x7 one left the
   // carried box's model 1.6 -> 1.9 mm off.
   PreprocessParams preprocess{.sigma_space = 4.5f, .radius = 3};
-  IcpParams icp;
+  // E over levels 1 and 2 only. On 7-Scenes level 0 (10 iterations) bought nothing (ATE 10.25
+  // mm with it, 10.21 without), and without it the model is ray cast at level 1, a quarter of
+  // the rays: the cast was the dearest stage of a frame. The full-resolution virtual view is
+  // cast where it is used (virtual_view(), view_frame, heal_frame).
+  IcpParams icp{.iterations = {0, 5, 4}};
   ViewRange range;
 };
 
@@ -100,8 +104,11 @@ class SceneSlam {
 
   const Pose& pose() const noexcept { return pose_; }
   const TsdfVolume& volume() const noexcept { return volume_; }
-  // The model ray cast at the current pose, full resolution (the virtual image).
-  const RaycastMaps& virtual_view() const noexcept { return reference_.level0(); }
+  // The model ray cast at the current pose, full resolution (the virtual image). After a
+  // process_frame whose reference was cast at a coarser level this casts it (into maps of its
+  // own, so that tracking does not depend on whether anyone looked); `gpu_ms`, if given, gets
+  // that cast's device time (0 when none was needed).
+  const RaycastMaps& virtual_view(double* gpu_ms = nullptr);
   std::size_t frames() const noexcept { return frames_; }
   // The last frame's preprocessed maps (its metric depth and intensity for motion verification).
   const Preprocessor& live() const noexcept { return preprocessor_; }
@@ -121,6 +128,9 @@ class SceneSlam {
   std::size_t frames_ = 0;
   std::size_t fused_ = 0;
   std::optional<Pose> cast_pose_;  // where virtual_view() was cast by view_frame, if it was
+  int track_cast_level_ = 0;       // where process_frame casts E's reference: its finest level
+  std::optional<RaycastMaps> view_;  // virtual_view() when the reference was cast coarser
+  bool view_current_ = false;        // view_ shows the model as it is, at pose_
 };
 
 }  // namespace slamm

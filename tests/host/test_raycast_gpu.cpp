@@ -183,30 +183,41 @@ TEST_F(RaycastGpu, EveryHitOfTheReferenceLiesInItsTilesRayRange) {
   EXPECT_GT(narrower, tiles / 2) << "the ranges should be tighter than the volume's side";
 }
 
-TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
-  // E's reference: level 0 is the ray cast itself; levels 1 and 2 must be what the CPU
-  // preprocess reference makes of that cast (block pyramid, vertex and normal maps).
-  std::optional<TsdfVolume> volume;
-  random_volume(volume);
+// E's reference cast at `cast_level`: that level is the ray cast itself, the finer ones have no
+// maps, and each coarser one must be what the CPU preprocess reference makes of the one above
+// (block pyramid, vertex and normal maps).
+void expect_pyramid_derived_from_cast(engine::Context& context, const Raycaster& raycaster, const TsdfVolume& volume,
+                                      const Pose& camera, int cast_level) {
   const PreprocessParams params;
-  const ReferencePyramid pyramid(context(), kK, params);
-  engine::Stream s(context());
+  ReferencePyramid pyramid(context, kK, params);
+  engine::Stream s(context);
   s.begin();
-  pyramid.record(s, raycaster, *volume, random_camera());
+  pyramid.record(s, raycaster, volume, camera, {}, cast_level);
+  // The same cast made on its own, into maps of the cast level's size.
+  const RaycastMaps direct(context, kK.level(cast_level));
+  raycaster.record(s, volume, direct, camera);
   s.submit_and_wait();
+  EXPECT_EQ(pyramid.cast_level(), cast_level);
   const TrackingPyramid levels = pyramid.tracking();
-  const auto cast0 = read_back(context(), pyramid.level0());
-  EXPECT_EQ(levels[0].vertex, &pyramid.level0().vertex);
-  reference::Level fine{cast0.depth, cast0.intensity};
-  for (std::size_t l = 1; l < levels.size(); ++l) {
+  const auto cast = read_back(context, direct);
+  const auto c = static_cast<std::size_t>(cast_level);
+  for (std::size_t l = 0; l < c; ++l) EXPECT_EQ(levels[l].vertex, nullptr) << "level " << l;
+  {
+    const Intrinsics& k = levels[c].intrinsics;
+    ASSERT_EQ(k.width, kK.level(cast_level).width);
+    const auto vertex = download_image<glm::vec4>(context, *levels[c].vertex, k.width, k.height);
+    EXPECT_EQ(vertex.pixels, cast.vertex.pixels) << "the cast level is the ray cast";
+  }
+  reference::Level fine{cast.depth, cast.intensity};
+  for (std::size_t l = c + 1; l < levels.size(); ++l) {
     const Intrinsics& k = levels[l].intrinsics;
     ASSERT_EQ(k.width, kK.level(static_cast<int>(l)).width);
     const reference::Level coarse = reference::pyramid_down(fine, params);
     const auto vertex = reference::vertex_map(coarse.depth, k);
     const auto normal = reference::normal_map(vertex, params);
-    const auto gpu_vertex = download_image<glm::vec4>(context(), *levels[l].vertex, k.width, k.height);
-    const auto gpu_normal = download_image<glm::vec4>(context(), *levels[l].normal, k.width, k.height);
-    const auto gpu_intensity = download_image<float>(context(), *levels[l].intensity, k.width, k.height);
+    const auto gpu_vertex = download_image<glm::vec4>(context, *levels[l].vertex, k.width, k.height);
+    const auto gpu_normal = download_image<glm::vec4>(context, *levels[l].normal, k.width, k.height);
+    const auto gpu_intensity = download_image<float>(context, *levels[l].intensity, k.width, k.height);
     std::size_t valid = 0, bad = 0;
     for (std::size_t i = 0; i < vertex.size(); ++i) {
       valid += vertex.pixels[i].w > 0;
@@ -220,13 +231,26 @@ TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
   }
 }
 
+TEST_F(RaycastGpu, ReferencePyramidDerivesTheCoarseLevelsFromTheCast) {
+  std::optional<TsdfVolume> volume;
+  random_volume(volume);
+  expect_pyramid_derived_from_cast(context(), raycaster, *volume, random_camera(), 0);
+}
+
+TEST_F(RaycastGpu, ReferencePyramidCastAtLevelOneLeavesLevelZeroOut) {
+  // The scene's E skips level 0 (SceneSlamConfig): the cast is made at level 1.
+  std::optional<TsdfVolume> volume;
+  random_volume(volume);
+  expect_pyramid_derived_from_cast(context(), raycaster, *volume, random_camera(), 1);
+}
+
 TEST_F(RaycastGpu, AWindowOfTheViewCastsThoseRaysOfTheWholeView) {
   // An object's window (ObjectModel): the same rays as the whole view's, so the same maps, and
   // the coarse levels the same blocks of them.
   std::optional<TsdfVolume> volume;
   random_volume(volume);
   const PreprocessParams params;
-  const ReferencePyramid whole(context(), kK, params);
+  ReferencePyramid whole(context(), kK, params);
   ReferencePyramid windowed(context(), kK, params);
   const Pose pose = random_camera();
   engine::Stream s(context());
