@@ -67,9 +67,16 @@ uvec2 fused(ivec3 c, uvec2 voxel, bool fuses_free_space) {
   const uint m = (p.flags & 1u) != 0u ? mask[pixel] : 1u;
   if (m == 0u) return voxel;
   const bool forget = (p.flags & 2u) != 0u && m == 2u;
-  const float d = depth_at(uv, depth[pixel]);
+  const float nearest = depth[pixel];
   const vec4 n = normal[pixel];
   const float along_normal = n.w > 0.0 ? max(abs(dot(n.xyz, pc / pc.z)), SLAMM_MIN_SDF_COS) : 1.0;
+  // depth_at stays within mu of the nearest pixel's depth (it blends only pixels that agree
+  // within mu). Where even that bound leaves the voxel a band in front of the surface it is free
+  // space whatever the blend, and its four reads are saved: most voxels of the kept bricks.
+  const bool in_front = (nearest - p.truncation - pc.z) * along_normal >= p.truncation;
+  if (in_front && !fuses_free_space) return voxel;
+  float d = nearest;
+  if (!in_front) d = depth_at(uv, nearest);
   const float sdf = (d - pc.z) * along_normal;
   if (sdf < -p.truncation) return voxel;
   const float f = min(1.0, sdf / p.truncation);
