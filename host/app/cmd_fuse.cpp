@@ -26,7 +26,8 @@ void add_fuse_command(CLI::App& app) {
   cmd->add_option("--raycast-every", o->raycast_every, "Write OUT/raycast/NNNNNN.png every N frames")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--icp-iterations", o->icp_iterations, "Gauss-Newton iterations per pyramid level, fine to coarse")
+  cmd->add_option("--icp-iterations", o->icp_iterations,
+                  "Gauss-Newton iterations per pyramid level, fine to coarse (0 skips a level)")
       ->delimiter(',');
   cmd->add_option("--truncation", o->truncation_voxels, "TSDF truncation distance mu in voxels")
       ->check(CLI::Range(1.0, 64.0));
