@@ -133,6 +133,32 @@ TEST_F(IcpGpu, FromACloseGuessTheFineLevelsAloneRecoverTheMotion) {
   }
 }
 
+// The scene's E (SceneSlamConfig) skips level 0 and its reference has no level-0 maps: the
+// coarse levels track, the inlier ratio is that of level 1's pixels, and asking for level 0
+// iterations without its maps is a programming error, not a read of nothing.
+TEST_F(IcpGpu, WithoutLevelZeroTheCoarseLevelsTrackAndReportTheirOwnInlierRatio) {
+  make_fixed_scene();
+  IcpParams params;
+  params.iterations = {0, 5, 4};
+  const IcpTracker tracker(context(), kK, params);
+  engine::Stream s(context());
+  const Pose a = random_motion(0.02, 2.0);
+  const Pose b = a * random_motion(0.02, 1.5);
+  const auto ref = cast(a), live = cast(b);
+  TrackingPyramid reference = ref.pyramid();
+  reference[0] = {nullptr, nullptr, nullptr, kK};
+  const TrackResult r = tracker.track(s, live.pyramid(), reference, a, a);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.level_iterations[0], 0);
+  EXPECT_EQ(r.finest_level, 1);
+  EXPECT_GT(r.inlier_ratio, 0.15) << "a ratio over level 0's pixels would be a quarter of level 1's";
+  const Pose error = b.inverse() * r.world_from_live;
+  EXPECT_LT(error.translation().norm(), 2e-3);
+  EXPECT_LT(rotation_angle(error) * 180.0 / std::numbers::pi, 0.2);
+  const IcpTracker full(context(), kK);
+  EXPECT_THROW(full.track(s, live.pyramid(), reference, a, a), std::logic_error);
+}
+
 TEST_F(IcpGpu, EstimateIsRigidWhenTheReferencePoseIsNot) {
   // The scene pipeline feeds each estimate back as the next reference pose and guess. A rotation
   // off orthonormal by e came back off by ~3e (the inverse of an isometry is its transpose), so
