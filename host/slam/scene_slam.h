@@ -31,11 +31,13 @@ struct SceneSlamConfig {
   // voxel model their fused signed distances follow the live normals, and the 7x7 one left the
   // carried box's model 1.6 -> 1.9 mm off.
   PreprocessParams preprocess{.sigma_space = 4.5f, .radius = 3};
-  // E over levels 1 and 2 only. On 7-Scenes level 0 (10 iterations) bought nothing (ATE 10.25
-  // mm with it, 10.21 without), and without it the model is ray cast at level 1, a quarter of
-  // the rays: the cast was the dearest stage of a frame. The full-resolution virtual view is
-  // cast where it is used (virtual_view(), view_frame, heal_frame).
-  IcpParams icp{.iterations = {0, 5, 4}};
+  // With iterations {0, n, m} E skips level 0 and the model is ray cast at level 1, a quarter of
+  // the rays (the cast is the dearest stage of a frame); the full-resolution virtual view is
+  // then cast where it is used (virtual_view()). On 7-Scenes that costs nothing (ATE 10.25 mm
+  // with level 0, 10.21 without; frame ~295 -> ~176 ms), but on the simulated table the
+  // camera's error grew from under 3 to 7-16 mm (tests/ros/test_ros_bag.cpp) and a workbench
+  // model from under 3 to 4.5 mm, so level 0 stays the default.
+  IcpParams icp;
   ViewRange range;
 };
 

@@ -13,20 +13,26 @@
 namespace slamm {
 namespace {
 
-TEST(FuseReal, TracksTheRedkitchenWithoutFailureWithinItsBar) {
+void expect_within_bar(const std::string& options) {
   SLAMM_REQUIRE_REDKITCHEN(dataset);
   const test::TempDir out;
-  const auto r = test::run_slamm("fuse --dataset '" + dataset.string() + "' --out '" + out.path().string() + "'");
+  const auto r =
+      test::run_slamm("fuse --dataset '" + dataset.string() + "' --out '" + out.path().string() + "'" + options);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto metrics = test::read_json(out.path() / "metrics.json");
   EXPECT_EQ(metrics["frames"], 50);
   EXPECT_EQ(metrics["tracking_failures"], 0) << metrics.dump(2);
   EXPECT_LE(metrics["ate_rmse_m"].get<double>(), 0.043 / 3) << metrics.dump(2);
-  // The full-resolution figures are cast although E's reference is cast coarser.
+  // The full-resolution figures, also where E's reference is cast coarser.
   const cv::Mat figure = cv::imread((out.path() / "raycast" / "000040.png").string(), cv::IMREAD_GRAYSCALE);
   ASSERT_EQ(figure.cols, 640);
   EXPECT_GT(cv::countNonZero(figure), 640 * 480 / 2) << "the ray cast should see most of the kitchen";
 }
+
+TEST(FuseReal, TracksTheRedkitchenWithoutFailureWithinItsBar) { expect_within_bar(""); }
+
+// E without level 0, its reference cast at level 1 (SceneSlamConfig).
+TEST(FuseReal, WithoutLevelZeroTracksTheRedkitchenWithinTheSameBar) { expect_within_bar(" --icp-iterations 0,5,4"); }
 
 }  // namespace
 }  // namespace slamm
