@@ -80,7 +80,8 @@ void main() {
   while (t < t_end) {
     const vec3 pos = origin + t * dir;
     const ivec3 cell = ivec3(floor(pos));
-    if (kSkipEmptyBricks && all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)))) {
+    const bool inside = all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)));
+    if (kSkipEmptyBricks && inside) {
       // An empty region (32^3 voxels), else an empty brick, is crossed in one leap.
       const uvec3 b = uvec3(cell) / SLAMM_BRICK;
       const uvec3 r = b / SLAMM_REGION_BRICKS;
@@ -123,7 +124,11 @@ void main() {
       have_prev = false;
     }
     // Far from the surface the tsdf bounds the distance to it; near it, one voxel at a time.
-    t += max(1.0, 0.8 * mu_voxels * coarse) * per_voxel;
+    // Outside the volume nothing bounds it: that happens where the ray enters through a face
+    // and rounding puts the first sample a hair outside, and a leap of 0.8 mu from there
+    // could cross a surface just inside the face unseen (so whether it was seen would hang on
+    // the last bit of the entry point).
+    t += (inside ? max(1.0, 0.8 * mu_voxels * coarse) : 1.0) * per_voxel;
   }
   if (t_hit < 0.0) {
     write_miss(i);

@@ -113,6 +113,40 @@ TEST_F(RaycastGpu, DepthMatchesTheAnalyticSceneWithinAVoxel) {
   EXPECT_LE(wrong, expected / 200) << wrong << " of " << expected << " pixels miss or are off by more than a voxel";
 }
 
+TEST_F(RaycastGpu, AFloorJustInsideTheEntryFaceIsFoundByEveryRay) {
+  // Rays that enter the volume through its front face less than a voxel or three above the
+  // floor: the march's first sample lies on the face, a rounding hair inside or outside it, and
+  // from outside it must not leap 0.8 mu and cross the floor unseen. A seed of the random-pose
+  // test found GPU and reference disagreeing on 145 such rays (each side's rounding differs).
+  const Pose volume_pose(Eigen::Translation3d(-0.8, -0.9, 0.7));
+  const TsdfGrid grid = analytic_grid(Scene{}, 96, 1.6, volume_pose);  // the floor alone
+  TsdfVolume volume(context(), {96, 1.6, volume_pose, 4.0, 100.0f});
+  volume.upload(context(), grid);
+  Pose camera = Pose::Identity();
+  camera.linear() = (Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitY()))
+                        .toRotationMatrix();
+  const auto gpu = cast(volume, kK, camera);
+  const auto cpu = reference::raycast(grid, kK, camera);
+  std::size_t rays = 0, gpu_wrong = 0, cpu_wrong = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const Eigen::Vector3d ray = camera.linear() * Eigen::Vector3d((x - double{kK.cx}) / double{kK.fx},
+                                                                     (y - double{kK.cy}) / double{kK.fy}, 1.0);
+      if (ray.y() <= 0) continue;
+      const double depth = 0.3 / ray.y();  // camera z of the floor's hit (the ray's z is 1 in the camera)
+      const Eigen::Vector3d in_volume = volume_pose.inverse() * (depth * ray);
+      const double past_face = in_volume.z() / grid.voxel_size;
+      if (past_face < 0.75 || past_face > 3.5 || in_volume.x() < 0.05 || in_volume.x() > 1.55) continue;
+      ++rays;
+      gpu_wrong += !(std::abs(gpu.depth.at(x, y) - depth) <= grid.voxel_size);
+      cpu_wrong += !(std::abs(cpu.depth.at(x, y) - depth) <= grid.voxel_size);
+    }
+  }
+  ASSERT_GT(rays, 150u);
+  EXPECT_EQ(gpu_wrong, 0u) << "of " << rays << " rays";
+  EXPECT_EQ(cpu_wrong, 0u) << "of " << rays << " rays";
+}
+
 TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
   std::optional<TsdfVolume> volume;
   const TsdfGrid grid = random_volume(volume);
@@ -140,7 +174,9 @@ TEST_F(RaycastGpu, MatchesReferenceFromRandomPoses) {
       }
       bad += !(neither || close);
     }
-    EXPECT_GT(hits, cpu.depth.size() / 6);
+    // Not a vacuous comparison. A camera pitched up by 2-3 sigma sees little of the floor (seeds
+    // gave 1870 and 2397 hits of 19200), so the bar is a twentieth of the image.
+    EXPECT_GT(hits, cpu.depth.size() / 20);
     // A ray grazing a silhouette may take one more or one fewer voxel step on one side.
     EXPECT_LE(bad, cpu.depth.size() / 200) << bad << " pixels differ (trial " << trial << ")";
   }
