@@ -27,8 +27,12 @@ void add_fuse_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--icp-iterations", o->icp_iterations,
-                  "Gauss-Newton iterations per pyramid level, fine to coarse (0 skips a level)")
+                  "Gauss-Newton iterations per pyramid level, fine to coarse (0 skips a level; default 10,5,4)")
       ->delimiter(',');
+  cmd->add_option("--reference-level", o->reference_level,
+                  "Pyramid level the model is ray cast at for tracking, coarser ones derived (default 0; 1 casts a "
+                  "quarter of the rays)")
+      ->check(CLI::Range(0, 2));
   cmd->add_option("--truncation", o->truncation_voxels, "TSDF truncation distance mu in voxels")
       ->check(CLI::Range(1.0, 64.0));
   cmd->add_flag("--ground-truth-poses", o->ground_truth_poses,

@@ -42,6 +42,7 @@ void run_fuse(const FuseOptions& o) {
   config.preprocess.depth_scale = static_cast<float>(dataset->depth_scale());
   if (o.photometric_weight) config.icp.photometric_weight = *o.photometric_weight;
   if (o.icp_iterations) config.icp.iterations = *o.icp_iterations;
+  if (o.reference_level) config.reference_level = *o.reference_level;
   config.volume = fit_volume(first.depth, k, initial, config.preprocess, {.resolution = o.resolution, .side = o.volume_size});
   if (o.truncation_voxels) config.volume.truncation_voxels = *o.truncation_voxels;
   SceneSlam slam(context, k, config, initial);

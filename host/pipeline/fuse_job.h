@@ -22,6 +22,7 @@ struct FuseOptions {
   int raycast_every = 10;             // OUT/raycast/NNNNNN.png every this many frames
   std::optional<float> photometric_weight;  // E's RGB term against its point-to-plane term
   std::optional<std::array<int, 3>> icp_iterations;  // per level, fine to coarse
+  std::optional<int> reference_level;  // pyramid level E's reference is ray cast at
   std::optional<double> truncation_voxels;  // mu of the TSDF in voxels
   bool ground_truth_poses = false;  // fuse at the data set's poses (tracking still runs and is scored)
 };

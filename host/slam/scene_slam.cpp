@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "host/core/gpu_image.h"
 
 namespace slamm {
@@ -32,8 +34,16 @@ SceneSlam::SceneSlam(engine::Context& context, const Intrinsics& intrinsics, con
       heal_mask_(context, static_cast<std::uint64_t>(intrinsics.width) * static_cast<std::uint64_t>(intrinsics.height) * 4u,
                  engine::MemoryIntent::DeviceLocal, "S_0 healing mask"),
       pose_(initial) {
-  while (track_cast_level_ < 2 && config.icp.iterations[static_cast<std::size_t>(track_cast_level_)] == 0) {
-    ++track_cast_level_;
+  const int cast = config.reference_level;
+  if (cast < 0 || cast >= static_cast<int>(config.icp.iterations.size())) {
+    throw std::invalid_argument(fmt::format("reference level {} is not a pyramid level (0-2)", cast));
+  }
+  for (int l = 0; l < cast; ++l) {
+    if (config.icp.iterations[static_cast<std::size_t>(l)] > 0) {
+      throw std::invalid_argument(fmt::format(
+          "reference level {} is coarser than ICP level {}, which has {} iterations (set them to 0)", cast, l,
+          config.icp.iterations[static_cast<std::size_t>(l)]));
+    }
   }
   stream_.begin();
   volume_.clear(stream_);
@@ -79,7 +89,7 @@ FrameReport SceneSlam::process_frame(const Image<std::uint16_t>& depth, const Im
       integrator_.record(stream_, volume_, preprocessor_.raw_metres(), preprocessor_.level(0).normal,
                          preprocessor_.rgba(), nullptr, pose_, config_.range);
     }
-    reference_.record(stream_, raycaster_, volume_, pose_, config_.range, track_cast_level_);
+    reference_.record(stream_, raycaster_, volume_, pose_, config_.range, config_.reference_level);
     stream_.submit_and_wait();
     report.integrate_ms = sum_ms(stream_, "integrate");
     report.raycast_ms = sum_ms(stream_, "raycast");

@@ -31,20 +31,30 @@ struct SceneSlamConfig {
   // voxel model their fused signed distances follow the live normals, and the 7x7 one left the
   // carried box's model 1.6 -> 1.9 mm off.
   PreprocessParams preprocess{.sigma_space = 4.5f, .radius = 3};
-  // With iterations {0, n, m} E skips level 0 and the model is ray cast at level 1, a quarter of
-  // the rays (the cast is the dearest stage of a frame); the full-resolution virtual view is
-  // then cast where it is used (virtual_view()). On 7-Scenes that costs nothing (ATE 10.25 mm
-  // with level 0, 10.21 without; frame ~295 -> ~176 ms), but on the simulated table the
-  // camera's error grew from under 3 to 7-16 mm (tests/ros/test_ros_bag.cpp) and a workbench
-  // model from under 3 to 4.5 mm, so level 0 stays the default.
+  // E iterates at all three levels. Without level 0 ({0, 20, 10}: level 1 needs up to 20, with
+  // a cap of 5 it stopped short, 12 simulated frames ATE 13 mm) E costs ~40 % of its time
+  // (a level-1 iteration is a quarter of a level-0 one) and tracks as well or better: 7-Scenes
+  // ATE 10.21 against 10.25 mm, 12 simulated frames 2.8 against 4.9 mm. But the workbench's
+  // green book came out 3.43 mm off (p90 13.6 mm; tests/e2e/test_run_workbench.cpp wants every
+  // model within 3), so level 0 stays until that model is understood.
   IcpParams icp;
+  // The pyramid level E's reference is ray cast at; the coarser levels are derived from the
+  // cast as the live ones are from the frame (block averages). No coarser than E's finest
+  // level with iterations. A cast at level 1 reads a quarter of the rays (7-Scenes: the frame
+  // at ~0.7 of the time, the same ATE), but it left the simulated table's camera 3-5 mm off
+  // after 12 frames where a cast at 0 keeps it under 3 (tests/ros/test_ros_bag.cpp's bar), so
+  // 0 is the default. Likely because at 0 both sides of E's levels are block averages, while a
+  // level-1 cast point-samples the model (a 2 cm depth_jump, fewer blended edges, did not help).
+  // At a coarser cast the full-resolution virtual view is cast where it is used
+  // (virtual_view()).
+  int reference_level = 0;
   ViewRange range;
 };
 
 struct FrameReport {
   bool tracked = false;       // false for the first frame and when E reported failure
   std::string failure;        // E's reason when it failed
-  double inlier_ratio = 0;    // E's level-0 inlier share
+  double inlier_ratio = 0;    // E's inlier share at its finest level that ran
   int iterations = 0;
   Pose world_from_camera;     // the pose used for fusion (the last good one after a failure)
   Pose tracked_pose;          // E's estimate (equal to world_from_camera unless a pose was given)
@@ -130,7 +140,6 @@ class SceneSlam {
   std::size_t frames_ = 0;
   std::size_t fused_ = 0;
   std::optional<Pose> cast_pose_;  // where virtual_view() was cast by view_frame, if it was
-  int track_cast_level_ = 0;       // where process_frame casts E's reference: its finest level
   std::optional<RaycastMaps> view_;  // virtual_view() when the reference was cast coarser
   bool view_current_ = false;        // view_ shows the model as it is, at pose_
 };

@@ -71,6 +71,14 @@ TEST(FuseCli, RejectsAVolumeTooLargeForTheDevice) {
                         "lower --resolution");
 }
 
+TEST(FuseCli, RejectsAReferenceCastCoarserThanALevelThatIterates) {
+  const TempDir data, out;
+  test::write_synthetic_sequence(data.path(), 1);
+  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
+                                  "' --icp-iterations 10,5,4 --reference-level 1"),
+                        "coarser than ICP level 0");
+}
+
 TEST(FuseCli, RejectsANanPose) {
   const TempDir data, out;
   test::write_synthetic_sequence(data.path(), 2);

@@ -1,6 +1,7 @@
-// `slamm fuse` with its defaults on the real 7-Scenes redkitchen frames (issue 3's bar): no
-// tracking failure, and an ATE at least three times better than Open3D 0.16's tensor SLAM
-// (0.043 m on this machine, tests/peers/open3d_redkitchen.py), which is also within 0.015 m.
+// `slamm fuse` on the real 7-Scenes redkitchen frames (issue 3's bar), with its defaults and
+// with E iterating and casting its reference at level 1 only: no tracking failure, and an ATE
+// at least three times better than Open3D 0.16's tensor SLAM (0.043 m on this machine,
+// tests/peers/open3d_redkitchen.py), which is also within 0.015 m.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -31,8 +32,10 @@ void expect_within_bar(const std::string& options) {
 
 TEST(FuseReal, TracksTheRedkitchenWithoutFailureWithinItsBar) { expect_within_bar(""); }
 
-// E without level 0, its reference cast at level 1 (SceneSlamConfig).
-TEST(FuseReal, WithoutLevelZeroTracksTheRedkitchenWithinTheSameBar) { expect_within_bar(" --icp-iterations 0,5,4"); }
+// E without level 0, its reference cast at level 1, a quarter of the rays (SceneSlamConfig).
+TEST(FuseReal, WithoutLevelZeroAndItsCastTracksTheRedkitchenWithinTheSameBar) {
+  expect_within_bar(" --icp-iterations 0,20,10 --reference-level 1");
+}
 
 }  // namespace
 }  // namespace slamm
