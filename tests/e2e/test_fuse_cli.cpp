@@ -55,28 +55,25 @@ TEST(FuseCli, TracksASyntheticSequenceAndWritesEveryOutput) {
   EXPECT_EQ(std::system(validate.c_str()), 0) << "scene.glb fails the Khronos glTF validator";
 }
 
-TEST(FuseCli, RejectsAResolutionThatIsNotAMultipleOfEight) {
+// `slamm fuse` of a one-frame synthetic sequence with `options` fails with a one-line error
+// that holds `needle`.
+void expect_fuse_of_one_frame_rejects(const std::string& options, const std::string& needle) {
   const TempDir data, out;
   test::write_synthetic_sequence(data.path(), 1);
-  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
-                                  "' --resolution 100"),
-                        "multiple of 8");
+  expect_one_line_error(
+      run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() + "' " + options), needle);
+}
+
+TEST(FuseCli, RejectsAResolutionThatIsNotAMultipleOfEight) {
+  expect_fuse_of_one_frame_rejects("--resolution 100", "multiple of 8");
 }
 
 TEST(FuseCli, RejectsAVolumeTooLargeForTheDevice) {
-  const TempDir data, out;
-  test::write_synthetic_sequence(data.path(), 1);
-  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
-                                  "' --resolution 1024"),
-                        "lower --resolution");
+  expect_fuse_of_one_frame_rejects("--resolution 1024", "lower --resolution");
 }
 
 TEST(FuseCli, RejectsAReferenceCastCoarserThanALevelThatIterates) {
-  const TempDir data, out;
-  test::write_synthetic_sequence(data.path(), 1);
-  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() +
-                                  "' --icp-iterations 10,5,4 --reference-level 1"),
-                        "coarser than ICP level 0");
+  expect_fuse_of_one_frame_rejects("--icp-iterations 10,5,4 --reference-level 1", "coarser than ICP level 0");
 }
 
 TEST(FuseCli, RejectsANanPose) {
