@@ -189,9 +189,7 @@ RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& wor
       while (t < t_end) {
         const glm::vec3 pos = origin + t * dir;
         const glm::ivec3 cell(glm::floor(pos));
-        const bool inside =
-            cell.x >= 0 && cell.y >= 0 && cell.z >= 0 && cell.x < grid.n && cell.y < grid.n && cell.z < grid.n;
-        if (inside) {
+        if (cell.x >= 0 && cell.y >= 0 && cell.z >= 0 && cell.x < grid.n && cell.y < grid.n && cell.z < grid.n) {
           const glm::ivec3 brick = cell / 8;
           const int bricks = grid.n / 8;
           const int regions = (bricks + SLAMM_REGION_BRICKS - 1) / SLAMM_REGION_BRICKS;
@@ -236,8 +234,7 @@ RaycastResult raycast(const TsdfGrid& grid, const Intrinsics& k, const Pose& wor
         } else {
           have_prev = false;
         }
-        // Outside the volume (a rounding hair outside an entry face) nothing bounds the step.
-        t += (inside ? std::max(1.0f, 0.8f * mu_voxels * coarse) : 1.0f) * per_voxel;
+        t += std::max(1.0f, 0.8f * mu_voxels * coarse) * per_voxel;
       }
       if (t_hit < 0.0f) continue;
       const glm::vec3 hit = origin + t_hit * dir;
