@@ -202,7 +202,8 @@ TEST_F(RaycastGpu, EveryHitOfTheReferenceLiesInItsTilesRayRange) {
       outside += d < as_float(bits[t]) - slack || d > as_float(bits[tiles + t]) + slack;
     }
   }
-  ASSERT_GT(hits, static_cast<std::size_t>(kW * kH / 6));
+  // Not vacuous; a camera pitched up sees little of the floor (seed 27214797: 3191 hits).
+  ASSERT_GT(hits, static_cast<std::size_t>(kW * kH / 20));
   EXPECT_EQ(outside, 0u) << "of " << hits << " hits";
   std::size_t narrower = 0;
   for (std::size_t t = 0; t < tiles; ++t) {
