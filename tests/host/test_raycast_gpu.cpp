@@ -254,7 +254,7 @@ void expect_pyramid_derived_from_cast(engine::Context& context, const Raycaster&
              glm::distance(normal.pixels[i], gpu_normal.pixels[i]) > 1e-4f ||
              std::abs(coarse.intensity.pixels[i] - gpu_intensity.pixels[i]) > 1e-5f;
     }
-    EXPECT_GT(valid, vertex.size() / 6) << "level " << l;
+    EXPECT_GT(valid, vertex.size() / 20) << "level " << l;  // not vacuous, also for a camera pitched up
     EXPECT_EQ(bad, 0u) << "level " << l;
     fine = coarse;
   }
