@@ -458,7 +458,7 @@ TEST_F(ObjectModelGpu, ACarriedObjectIsLearnedFromAllSidesWhereTheHandHoldsIt) {
               1000 * corner_error(learner->model().world_from_object(), start, truth));
   // Seen runs: 32-36 frames fused (most of the rest are under min_visible_share, the finger
   // hiding too much of the predicted silhouette), 0-1 at the hand's pose; the least covered
-  // side 0.79-0.89 (0.00-0.03 seeded); the surface 1.47-1.72 mm off in 24 seeds, and 1.80 in
+  // side 0.79-0.89 (0.00-0.03 seeded); the surface 1.47-1.72 mm off in 24 seeds, and 1.82 in
   // one of a local sweep that failed the old bar of 1.8 (SLAMM_TEST_SEED=3567089934); the
   // corners 2.0-4.4 mm off at the end.
   EXPECT_GE(fused, 28);
