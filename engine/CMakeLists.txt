@@ -8,6 +8,7 @@ add_library(slamm_engine STATIC
   image.cpp
   instance.cpp
   kernel.cpp
+  library_pinning.cpp
   stream.cpp
   timeline.cpp
   timestamps.cpp
@@ -16,4 +17,4 @@ add_library(slamm_engine STATIC
 target_include_directories(slamm_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamm_engine
   PUBLIC Vulkan::Vulkan fmt::fmt
-  PRIVATE spdlog::spdlog slamm_warnings)
+  PRIVATE spdlog::spdlog slamm_warnings ${CMAKE_DL_LIBS})

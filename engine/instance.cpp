@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/error.h"
+#include "engine/library_pinning.h"
 
 namespace slamm::engine {
 namespace {
@@ -111,6 +112,7 @@ Instance::Instance(ValidationMode mode) {
                                     kNoDriverHint));
   }
   SLAMM_VK(r, "instance creation");
+  pin_loaded_libraries_for_leak_checking();  // the ICD and layers are loaded by now
 
   if (debug_utils) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
