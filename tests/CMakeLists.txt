@@ -1,5 +1,6 @@
 # slamm's tests. Labels: unit (no device), gpu (runs kernels on the Vulkan device; lavapipe
-# here), e2e (the slamm program as a user runs it), slow (minutes, or gigabytes of memory).
+# here), e2e (the slamm program as a user runs it), slow (minutes, or gigabytes of memory: CI,
+# whose two builds take most of its 90 minutes on two cores, skips them; `ctest --preset slow`).
 # Every test runs with SLAMM_VALIDATION=require: the Khronos validation layer must be loaded
 # and any error it reports fails the test.
 include(GoogleTest)
@@ -31,17 +32,19 @@ set(SLAMM_TEST_ENV "SLAMM_VALIDATION=require")
 # labels: one label, or several joined by "," (e.g. "gpu,slow"). Single-label programs are
 # split into one CTest test per GoogleTest case; gtest_discover_tests cannot pass a list-valued
 # LABELS through, so multi-label programs run as one CTest test each.
+# After the sources, PROPERTIES name value ... adds CTest properties (TIMEOUT, COST) to each test.
 function(slamm_test name labels)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "PROPERTIES")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE slamm_test_support nlohmann_json::nlohmann_json slamm_warnings)
   if(labels MATCHES ",")
     string(REPLACE "," ";" label_list "${labels}")
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS "${label_list}" ENVIRONMENT "${SLAMM_TEST_ENV}")
+    set_tests_properties(${name} PROPERTIES LABELS "${label_list}" ENVIRONMENT "${SLAMM_TEST_ENV}" ${arg_PROPERTIES})
   else()
     gtest_discover_tests(${name}
       DISCOVERY_MODE PRE_TEST
-      PROPERTIES LABELS "${labels}" ENVIRONMENT "${SLAMM_TEST_ENV}")
+      PROPERTIES LABELS "${labels}" ENVIRONMENT "${SLAMM_TEST_ENV}" ${arg_PROPERTIES})
   endif()
 endfunction()
 
@@ -86,11 +89,15 @@ slamm_test(test_sim_cli "e2e" e2e/test_sim_cli.cpp)
 # The whole loop on the default scene: minutes of simulated exploring and poking.
 slamm_test(test_run_cli "e2e,slow" e2e/test_run_cli.cpp)
 slamm_test(test_run_interrupt "e2e,slow" e2e/test_run_interrupt.cpp)
+# The whole loop on the small scene (one box, one sheet): a few minutes, so not slow - the suite's
+# one run of the loop in both of CI's builds. COST: started first, the short tests fill the
+# other core beside it.
+slamm_test(test_run_small_scene "e2e" e2e/test_run_small_scene.cpp PROPERTIES TIMEOUT 1500 COST 300)
 # The loop on a recorded sequence (slamm run --dataset / --bag): a 465-frame simulated demo.
 slamm_test(test_run_recorded "e2e,slow" e2e/test_run_recorded.cpp)
 # The whole loop on the second scene (assets/scenes/workbench.json).
 slamm_test(test_run_workbench "e2e,slow" e2e/test_run_workbench.cpp)
-foreach(t test_run_workbench test_run_interrupt)
+foreach(t test_run_workbench test_run_interrupt test_run_small_scene)
   target_compile_definitions(${t} PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 # The whole-loop runs take 2-6 minutes alone; two of them beside each other on CI's two cores
@@ -101,7 +108,7 @@ set_tests_properties(test_run_cli test_run_workbench test_run_interrupt test_run
 set_tests_properties(test_run_cli test_run_workbench PROPERTIES COST 600)
 set_tests_properties(test_run_recorded PROPERTIES COST 400)
 set_tests_properties(test_run_interrupt PROPERTIES COST 150)
-foreach(t test_mesh_files test_fuse_cli test_run_cli test_run_interrupt test_run_workbench)
+foreach(t test_mesh_files test_fuse_cli test_run_cli test_run_interrupt test_run_workbench test_run_small_scene)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"
     SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")
