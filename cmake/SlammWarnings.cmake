@@ -9,4 +9,10 @@ target_compile_options(slamm_warnings INTERFACE
   -Wno-missing-field-initializers)
 if(SLAMM_WERROR)
   target_compile_options(slamm_warnings INTERFACE -Werror)
+  # GCC 12 with AddressSanitizer at -O1 reports uninitialised members inside libstdc++'s own
+  # <regex> and <functional> (GCC bug 105562): a warning there, not an error. The optimised
+  # builds, without the sanitizers, still fail on it.
+  if(SLAMM_SANITIZE)
+    target_compile_options(slamm_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
