@@ -100,8 +100,8 @@ slamm_test(test_run_workbench "e2e,slow" e2e/test_run_workbench.cpp)
 foreach(t test_run_workbench test_run_interrupt test_run_small_scene)
   target_compile_definitions(${t} PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-# The whole-loop runs take 2-6 minutes alone; two of them beside each other on CI's two cores
-# take twice that, close to the presets' 15-minute default.
+# The whole-loop runs on the full scenes take 10-20 minutes alone on lavapipe here (slow: CI
+# skips them); two of them beside each other take about twice that, past the presets' 15 minutes.
 # COST: the longest start first, so that the short tests fill the other core around them
 # instead of one whole-loop run being left alone at the end (a clean checkout has no cost data).
 set_tests_properties(test_run_cli test_run_workbench test_run_interrupt test_run_recorded PROPERTIES TIMEOUT 1800)
