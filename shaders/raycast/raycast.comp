@@ -77,48 +77,58 @@ void main() {
   const uint bricks = p.n / SLAMM_BRICK;
   const uint regions = (bricks + SLAMM_REGION_BRICKS - 1u) / SLAMM_REGION_BRICKS;
   const uint region_flags = bricks * bricks * bricks;
+  // Two nested loops where one would do: lavapipe runs 8 rays in the lanes of one SIMD
+  // register, and an `if` only masks lanes, so each step would pay for the trilinear sample
+  // (eight reads) whether or not any lane needs it. A loop does end once all its lanes have
+  // left it: the inner loop marches (leaps and nearest-voxel steps) until every ray is in the
+  // band or done, then each takes one trilinear step. The steps taken are the same as one
+  // loop's; on a GPU the inner loop is simply the loop it was.
   while (t < t_end) {
-    const vec3 pos = origin + t * dir;
-    const ivec3 cell = ivec3(floor(pos));
-    if (kSkipEmptyBricks && all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)))) {
-      // An empty region (32^3 voxels), else an empty brick, is crossed in one leap.
-      const uvec3 b = uvec3(cell) / SLAMM_BRICK;
-      const uvec3 r = b / SLAMM_REGION_BRICKS;
-      float box = 0.0;
-      vec3 lo;
-      if (flags[region_flags + (r.z * regions + r.y) * regions + r.x] == 0u) {
-        box = float(SLAMM_REGION_BRICKS * SLAMM_BRICK);
-        lo = vec3(r) * box;
-      } else if (flags[(b.z * bricks + b.y) * bricks + b.x] == 0u) {
-        box = float(SLAMM_BRICK);
-        lo = vec3(b) * box;
-      }
-      if (box > 0.0) {
-        const vec3 ta = (lo - origin) / dir, tb = (lo + box - origin) / dir;
-        const vec3 far_side = max(ta, tb);
-        const float exit_t = min(min(far_side.x, far_side.y), far_side.z);
-        t_prev = max(exit_t, t);
-        f_prev = 1.0;
-        have_prev = true;
-        t = t_prev + 0.01 * per_voxel;  // just inside the next brick
-        continue;
-      }
-    }
-    const float coarse = tsdf_nearest(volume, pos, p.n);
-    if (coarse < 1.0) {
-      const vec2 s = tsdf_trilinear(volume, pos, p.n);
-      if (s.y > 0.0) {
-        if (have_prev && f_prev > 0.0 && s.x < 0.0) {
-          t_hit = t_prev + (t - t_prev) * f_prev / (f_prev - s.x);
-          break;
+    vec3 pos;
+    float coarse = 1.0;
+    while (t < t_end) {
+      pos = origin + t * dir;
+      const ivec3 cell = ivec3(floor(pos));
+      if (kSkipEmptyBricks && all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)))) {
+        // An empty region (32^3 voxels), else an empty brick, is crossed in one leap.
+        const uvec3 b = uvec3(cell) / SLAMM_BRICK;
+        const uvec3 r = b / SLAMM_REGION_BRICKS;
+        float box = 0.0;
+        vec3 lo;
+        if (flags[region_flags + (r.z * regions + r.y) * regions + r.x] == 0u) {
+          box = float(SLAMM_REGION_BRICKS * SLAMM_BRICK);
+          lo = vec3(r) * box;
+        } else if (flags[(b.z * bricks + b.y) * bricks + b.x] == 0u) {
+          box = float(SLAMM_BRICK);
+          lo = vec3(b) * box;
         }
-        if (s.x < 0.0) break;  // entered behind a surface seen from the other side
-        t_prev = t;
-        f_prev = s.x;
-        have_prev = true;
-      } else {
-        have_prev = false;
+        if (box > 0.0) {
+          const vec3 ta = (lo - origin) / dir, tb = (lo + box - origin) / dir;
+          const vec3 far_side = max(ta, tb);
+          const float exit_t = min(min(far_side.x, far_side.y), far_side.z);
+          t_prev = max(exit_t, t);
+          f_prev = 1.0;
+          have_prev = true;
+          t = t_prev + 0.01 * per_voxel;  // just inside the next brick
+          continue;
+        }
       }
+      coarse = tsdf_nearest(volume, pos, p.n);
+      if (coarse < 1.0) break;  // in the band: the outer loop samples here
+      have_prev = false;
+      t += max(1.0, 0.8 * mu_voxels) * per_voxel;  // the step below with coarse = 1
+    }
+    if (t >= t_end) break;
+    const vec2 s = tsdf_trilinear(volume, pos, p.n);
+    if (s.y > 0.0) {
+      if (have_prev && f_prev > 0.0 && s.x < 0.0) {
+        t_hit = t_prev + (t - t_prev) * f_prev / (f_prev - s.x);
+        break;
+      }
+      if (s.x < 0.0) break;  // entered behind a surface seen from the other side
+      t_prev = t;
+      f_prev = s.x;
+      have_prev = true;
     } else {
       have_prev = false;
     }
