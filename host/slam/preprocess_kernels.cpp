@@ -53,8 +53,8 @@ void PreprocessKernels::vertex_map(engine::Stream& s, const gpu::PreprocessPush&
 }
 
 void PreprocessKernels::normal_map(engine::Stream& s, const gpu::PreprocessPush& push,
-                                   const engine::Buffer& vertex, const engine::Buffer& normal) const {
-  s.dispatch_2d(normal_map_, {vertex, normal}, push, push.size.x, push.size.y);
+                                   const engine::Buffer& depth, const engine::Buffer& normal) const {
+  s.dispatch_2d(normal_map_, {depth, normal}, push, push.size.x, push.size.y);
 }
 
 }  // namespace slamm

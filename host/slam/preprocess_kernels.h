@@ -29,7 +29,9 @@ class PreprocessKernels {
                     const engine::Buffer& coarse_depth, const engine::Buffer& coarse_intensity) const;
   void vertex_map(engine::Stream& s, const gpu::PreprocessPush& push, const engine::Buffer& depth,
                   const engine::Buffer& vertex) const;
-  void normal_map(engine::Stream& s, const gpu::PreprocessPush& push, const engine::Buffer& vertex,
+  // From the depth the vertex map is made of (shaders/preprocess/normal_map.comp says why not
+  // from the vertex map), so it needs no barrier after vertex_map.
+  void normal_map(engine::Stream& s, const gpu::PreprocessPush& push, const engine::Buffer& depth,
                   const engine::Buffer& normal) const;
 
  private:

@@ -97,15 +97,11 @@ void Preprocessor::record(engine::Stream& s) const {
     });
     s.barrier();
   }
-  // Vertex maps of all levels are independent of each other: one barrier after them all.
+  // Vertex and normal maps of all levels read only the levels' depth: one barrier after them all.
   for (const auto& level : levels_) {
     const auto push = make_push(params_, level.intrinsics);
     s.time("vertex_map", [&] { kernels_.vertex_map(s, push, level.depth, level.vertex); });
-  }
-  s.barrier();
-  for (const auto& level : levels_) {
-    const auto push = make_push(params_, level.intrinsics);
-    s.time("normal_map", [&] { kernels_.normal_map(s, push, level.vertex, level.normal); });
+    s.time("normal_map", [&] { kernels_.normal_map(s, push, level.depth, level.normal); });
   }
   s.barrier();
 }

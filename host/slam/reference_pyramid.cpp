@@ -71,10 +71,7 @@ void ReferencePyramid::record(engine::Stream& s, const Raycaster& raycaster, con
     }
     for (auto level = below; level != derived_.end(); ++level) {
       kernels_.vertex_map(s, make_push(params_, level->intrinsics), level->depth, level->vertex);
-    }
-    s.barrier();
-    for (auto level = below; level != derived_.end(); ++level) {
-      kernels_.normal_map(s, make_push(params_, level->intrinsics), level->vertex, level->normal);
+      kernels_.normal_map(s, make_push(params_, level->intrinsics), level->depth, level->normal);
     }
     s.barrier();
   });

@@ -145,8 +145,10 @@ TEST_F(PreprocessGpu, VertexMapMatchesReference) {
 
 TEST_F(PreprocessGpu, NormalMapMatchesReference) {
   const auto k = intrinsics(kW, kH);
-  const auto vertex = reference::vertex_map(test::random_depth_m(rng, kW, kH), k);
-  Buffer in = device_from(vertex, "vertex");
+  // The GPU pass rebuilds the vertices from depth; the reference takes the vertex map of it.
+  const auto depth = test::random_depth_m(rng, kW, kH);
+  const auto vertex = reference::vertex_map(depth, k);
+  Buffer in = device_from(depth, "depth");
   Buffer out = device(vertex.size() * 16, "normal");
   const auto push = make_push(params, k);
   const auto gpu = run<glm::vec4>(out, kW, kH, [&](auto& s) { kernels.normal_map(s, push, in, out); });
