@@ -30,7 +30,8 @@ void PreprocessKernels::depth_to_metres(engine::Stream& s, const gpu::Preprocess
 
 void PreprocessKernels::bilateral(engine::Stream& s, const gpu::PreprocessPush& push,
                                   const engine::Buffer& depth, const engine::Buffer& filtered) const {
-  s.dispatch_2d(bilateral_, {depth, filtered}, push, push.size.x, push.size.y);
+  s.dispatch_2d(bilateral_, {depth, filtered}, push, (push.size.x + SLAMM_BILATERAL_RUN - 1) / SLAMM_BILATERAL_RUN,
+                push.size.y);
 }
 
 void PreprocessKernels::intensity(engine::Stream& s, const gpu::PreprocessPush& push,

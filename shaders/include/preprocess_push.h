@@ -33,6 +33,9 @@ SLAMM_CHECK_OFFSET(PreprocessPush, depth_jump, 56);
 SLAMM_CHECK_OFFSET(PreprocessPush, normal_jump_ratio, 60);
 SLAMM_CHECK_SIZE(PreprocessPush, 64);
 
+// Pixels along x that one invocation of the bilateral filter writes (shaders/preprocess/bilateral.comp).
+#define SLAMM_BILATERAL_RUN 4u
+
 SLAMM_GPU_END
 
 #endif  // SLAMM_PREPROCESS_PUSH_H

@@ -2,38 +2,50 @@
 // Edge-preserving bilateral filter of metric depth (for tracking only; fusion uses raw depth).
 // Weight of neighbour q for centre c: exp(-|q-c|^2 / 2 sigma_s^2 - (d_q-d_c)^2 / 2 sigma_r^2),
 // over the (2r+1)^2 window; invalid neighbours are skipped and an invalid centre stays 0.
+// Each invocation filters a run of SLAMM_BILATERAL_RUN pixels along x and reads each depth of
+// the runs' joint window once: (2r+1)(2r+RUN) loads for RUN pixels, 17.5 a pixel for r = 3
+// rather than 49. On lavapipe a load costs a lane tens of cycles and the weights a few, so the
+// loads are the filter's cost. Each pixel still sums its own taps in the same order.
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
 layout(std430, binding = 0) readonly buffer In { float src[]; };
 layout(std430, binding = 1) writeonly buffer Out { float dst[]; };
 
+const int kRun = int(SLAMM_BILATERAL_RUN);
+
 void main() {
-  ivec2 pixel;
-  uint i;
-  if (!slamm_pixel(pixel, i)) return;
-  const float centre = src[i];
-  if (centre <= 0.0) {
-    dst[i] = 0.0;
-    return;
+  const ivec2 size = ivec2(p.size);
+  const ivec2 first = ivec2(gl_GlobalInvocationID.x * SLAMM_BILATERAL_RUN, gl_GlobalInvocationID.y);
+  if (first.x >= size.x || first.y >= size.y) return;
+  const uint row = uint(first.y) * p.size.x;
+  const int run = min(kRun, size.x - first.x);  // pixels of this run inside the image
+  float centre[kRun], sum[kRun], weight[kRun];
+  for (int j = 0; j < kRun; ++j) {
+    centre[j] = j < run ? src[row + uint(first.x + j)] : 0.0;
+    sum[j] = 0.0;
+    weight[j] = 0.0;
   }
   const float inv_s = 0.5 / (p.sigma_space * p.sigma_space);
   const float inv_r = 0.5 / (p.sigma_range * p.sigma_range);
-  const ivec2 size = ivec2(p.size);
-  const ivec2 lo = max(pixel - p.radius, ivec2(0));
-  const ivec2 hi = min(pixel + p.radius, size - 1);
-  float sum = 0.0;
-  float weight = 0.0;
-  for (int y = lo.y; y <= hi.y; ++y) {
-    for (int x = lo.x; x <= hi.x; ++x) {
+  const int y_lo = max(first.y - p.radius, 0), y_hi = min(first.y + p.radius, size.y - 1);
+  const int x_lo = max(first.x - p.radius, 0), x_hi = min(first.x + run - 1 + p.radius, size.x - 1);
+  for (int y = y_lo; y <= y_hi; ++y) {
+    for (int x = x_lo; x <= x_hi; ++x) {
       const float d = src[uint(y) * p.size.x + uint(x)];
       if (d <= 0.0) continue;
-      const vec2 dp = vec2(x - pixel.x, y - pixel.y);
-      const float dd = d - centre;
-      const float w = exp(-dot(dp, dp) * inv_s - dd * dd * inv_r);
-      sum += w * d;
-      weight += w;
+      for (int j = 0; j < kRun; ++j) {
+        const vec2 dp = vec2(x - (first.x + j), y - first.y);
+        if (j >= run || abs(dp.x) > float(p.radius)) continue;
+        const float dd = d - centre[j];
+        const float w = exp(-dot(dp, dp) * inv_s - dd * dd * inv_r);
+        sum[j] += w * d;
+        weight[j] += w;
+      }
     }
   }
-  dst[i] = sum / weight;  // weight >= 1: the centre itself contributes exp(0)
+  for (int j = 0; j < run; ++j) {
+    // weight >= 1 where the centre is valid: it contributes exp(0) to itself.
+    dst[row + uint(first.x + j)] = centre[j] > 0.0 ? sum[j] / weight[j] : 0.0;
+  }
 }
