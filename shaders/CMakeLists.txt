@@ -17,6 +17,7 @@ slamm_add_shaders(
     fusion/integrate.comp
     raycast/ray_ranges.comp
     raycast/raycast.comp
+    tracking/icp_mark_reference.comp
     tracking/icp_reduce.comp
     levelset/levelset_evolve.comp
     levelset/levelset_heaviside.comp

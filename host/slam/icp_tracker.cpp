@@ -24,6 +24,11 @@ std::uint32_t groups(const Intrinsics& k) {
 
 IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const IcpParams& params)
     : params_(params),
+      mark_(context, {&shaders::tracking_icp_mark_reference,
+                      std::vector<engine::BindingType>(3, engine::BindingType::StorageBuffer),
+                      sizeof(gpu::IcpPush),
+                      {kLocal, 1, 1},
+                      {}}),
       kernel_(context, {&shaders::tracking_icp_reduce,
                         std::vector<engine::BindingType>(7, engine::BindingType::StorageBuffer),
                         sizeof(gpu::IcpPush),
@@ -31,17 +36,27 @@ IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const
                         {}}),
       partials_(context, std::uint64_t{groups(level0)} * SLAMM_ICP_TERMS * 4, engine::MemoryIntent::DeviceLocal,
                 "icp partials"),
+      marked_(context, static_cast<std::uint64_t>(level0.width) * static_cast<std::uint64_t>(level0.height) * 4, engine::MemoryIntent::DeviceLocal,
+              "icp marked reference intensity"),
       readback_(context, std::uint64_t{groups(level0)} * SLAMM_ICP_TERMS * 4, engine::MemoryIntent::Readback,
                 "icp readback") {}
 
 IcpSystem IcpTracker::reduce(engine::Stream& s, const TrackingLevel& live, const TrackingLevel& ref, int level,
-                             const Pose& ref_from_live, double* gpu_ms) const {
+                             const Pose& ref_from_live, double* gpu_ms, bool mark) const {
   const Intrinsics& k = live.intrinsics;
+  const auto pixels = static_cast<std::uint64_t>(k.width) * static_cast<std::uint64_t>(k.height);
+  if (pixels * 4 > marked_.size()) {
+    throw std::logic_error(fmt::format("E at {}x{}, larger than the level 0 it was made for", k.width, k.height));
+  }
   const auto push = make_icp_push(params_, level, k, ref_from_live);
   const std::uint64_t bytes = std::uint64_t{groups(k)} * SLAMM_ICP_TERMS * 4;
   s.begin();
   s.time("track", [&] {
-    s.dispatch(kernel_, {*live.vertex, *live.normal, *live.intensity, *ref.vertex, *ref.normal, *ref.intensity, partials_},
+    if (mark) {
+      s.dispatch(mark_, {*ref.vertex, *ref.intensity, marked_}, push, engine::groups_for_count(pixels, kLocal));
+      s.barrier();
+    }
+    s.dispatch(kernel_, {*live.vertex, *live.normal, *live.intensity, *ref.vertex, *ref.normal, marked_, partials_},
                push, engine::Groups{groups(k), 1, 1});
     s.barrier();
     s.copy(partials_, readback_, bytes);
@@ -68,7 +83,7 @@ TrackResult IcpTracker::track(engine::Stream& s, const TrackingPyramid& live, co
       throw std::logic_error(fmt::format("E iterates at level {}, but its maps were not made", level));
     }
     for (int it = 0; it < params_.iterations[l]; ++it) {
-      const IcpSystem system = reduce(s, live[l], ref[l], level, ref_from_live, &result.gpu_ms);
+      const IcpSystem system = reduce(s, live[l], ref[l], level, ref_from_live, &result.gpu_ms, it == 0);
       ++result.iterations;
       ++result.level_iterations[l];
       if (system.inliers < params_.min_inliers) {

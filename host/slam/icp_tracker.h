@@ -52,13 +52,22 @@ class IcpTracker {
 
   // One reduction at `level` for the estimate ref_from_live (the tests compare it with the CPU).
   IcpSystem reduce(engine::Stream& stream, const TrackingLevel& live, const TrackingLevel& reference, int level,
-                   const Pose& ref_from_live, double* gpu_ms = nullptr) const;
+                   const Pose& ref_from_live, double* gpu_ms = nullptr) const {
+    return reduce(stream, live, reference, level, ref_from_live, gpu_ms, true);
+  }
 
   const IcpParams& params() const noexcept { return params_; }
 
  private:
+  // With `mark`, first records the reference's marked intensity (icp_mark_reference.comp) into
+  // marked_, which the reduction reads; a track marks once per level, before its iterations.
+  IcpSystem reduce(engine::Stream& stream, const TrackingLevel& live, const TrackingLevel& reference, int level,
+                   const Pose& ref_from_live, double* gpu_ms, bool mark) const;
+
   IcpParams params_;
+  engine::Kernel mark_;
   engine::Kernel kernel_;
+  engine::Buffer marked_;  // level 0's pixels of floats, reused by each level in turn
   engine::Buffer partials_;
   engine::Buffer readback_;
 };

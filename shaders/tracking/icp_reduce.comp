@@ -20,6 +20,7 @@ layout(std430, binding = 1) readonly buffer LiveNormal { vec4 live_normal[]; };
 layout(std430, binding = 2) readonly buffer LiveIntensity { float live_intensity[]; };
 layout(std430, binding = 3) readonly buffer RefVertex { vec4 ref_vertex[]; };
 layout(std430, binding = 4) readonly buffer RefNormal { vec4 ref_normal[]; };
+// The reference intensity with -1 where the reference holds no surface (icp_mark_reference.comp).
 layout(std430, binding = 5) readonly buffer RefIntensity { float ref_intensity[]; };
 layout(std430, binding = 6) writeonly buffer Partials { float partials[]; };
 
@@ -37,26 +38,22 @@ float bilinear(float top_left, float top_right, float bottom_left, float bottom_
 
 // The reference intensity bilinear at uv and its central differences one pixel either way in
 // x and y (the sums of the photometric term). Those five samples cover 12 pixels, read once here
-// (five separate bilinear reads would load 20, each with its validity); false unless all 12
-// are inside the image and hold a surface, as each of the five needs its four.
+// (five separate bilinear reads would load 20); false unless all 12 are inside the image and
+// hold a surface (marked intensity >= 0), as each of the five needs its four.
 bool sample_ref_cross(vec2 uv, out float centre, out vec2 difference) {
   const ivec2 b = ivec2(floor(uv));
   if (b.x < 1 || b.y < 1 || b.x + 2 >= int(p.size.x) || b.y + 2 >= int(p.size.y)) return false;
   const uint w = p.size.x;
   // Row starts: (x, y-1), (x-1, y), (x-1, y+1), (x, y+2) for the pixel b = (x, y).
   const uint r0 = uint(b.y - 1) * w + uint(b.x), r1 = r0 + w - 1u, r2 = r1 + w, r3 = r2 + w + 1u;
-  const vec2 top_w = vec2(ref_vertex[r0].w, ref_vertex[r0 + 1u].w);
-  const vec4 upper_w = vec4(ref_vertex[r1].w, ref_vertex[r1 + 1u].w, ref_vertex[r1 + 2u].w, ref_vertex[r1 + 3u].w);
-  const vec4 lower_w = vec4(ref_vertex[r2].w, ref_vertex[r2 + 1u].w, ref_vertex[r2 + 2u].w, ref_vertex[r2 + 3u].w);
-  const vec2 bottom_w = vec2(ref_vertex[r3].w, ref_vertex[r3 + 1u].w);
-  if (any(equal(upper_w, vec4(0.0))) || any(equal(lower_w, vec4(0.0))) ||
-      any(equal(vec4(top_w, bottom_w), vec4(0.0)))) {
-    return false;
-  }
   const vec2 top = vec2(ref_intensity[r0], ref_intensity[r0 + 1u]);
   const vec4 upper = vec4(ref_intensity[r1], ref_intensity[r1 + 1u], ref_intensity[r1 + 2u], ref_intensity[r1 + 3u]);
   const vec4 lower = vec4(ref_intensity[r2], ref_intensity[r2 + 1u], ref_intensity[r2 + 2u], ref_intensity[r2 + 3u]);
   const vec2 bottom = vec2(ref_intensity[r3], ref_intensity[r3 + 1u]);
+  if (any(lessThan(upper, vec4(0.0))) || any(lessThan(lower, vec4(0.0))) ||
+      any(lessThan(vec4(top, bottom), vec4(0.0)))) {
+    return false;
+  }
   const vec2 f = uv - vec2(b);
   centre = bilinear(upper.y, upper.z, lower.y, lower.z, f);
   difference = vec2(bilinear(upper.z, upper.w, lower.z, lower.w, f) - bilinear(upper.x, upper.y, lower.x, lower.y, f),

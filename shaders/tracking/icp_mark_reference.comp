@@ -1,0 +1,21 @@
+#version 460
+// The reference intensity E's photometric term samples, with what is not a surface marked:
+// -1 where the reference vertex is invalid (w = 0), the intensity (in [0, 1]) elsewhere.
+// icp_reduce.comp's photometric sample reads twelve reference pixels, and with this each is one
+// load ("a surface, and its intensity") instead of two; on lavapipe every load costs each lane
+// tens of cycles and loads are most of the reduction's time. Run once per pyramid level of a
+// track, before its iterations.
+#extension GL_GOOGLE_include_directive : require
+#include "slamm_workgroup.glsl"
+#include "icp_push.h"
+
+layout(push_constant) uniform PushBlock { IcpPush p; };
+layout(std430, binding = 0) readonly buffer RefVertex { vec4 ref_vertex[]; };
+layout(std430, binding = 1) readonly buffer RefIntensity { float ref_intensity[]; };
+layout(std430, binding = 2) writeonly buffer Marked { float marked[]; };
+
+void main() {
+  const uint i = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * kLocalX + gl_GlobalInvocationID.x;
+  if (i >= p.size.x * p.size.y) return;
+  marked[i] = ref_vertex[i].w > 0.0 ? ref_intensity[i] : -1.0;
+}
