@@ -64,6 +64,9 @@ Context::Context(const ContextOptions& options)
     throw UnsupportedError(fmt::format("{}: {} is not supported", info_.name,
                                        VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME));
   }
+  if (!info_.subgroup_ballot) {
+    throw UnsupportedError(fmt::format("{}: compute shaders lack subgroup ballot operations", info_.name));
+  }
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
   queue_family_ = pick_compute_family(physical_, &timestamp_bits_);

@@ -72,6 +72,9 @@ DeviceInfo query_device_info(VkPhysicalDevice physical) {
   info.buffer_device_address = f12.bufferDeviceAddress == VK_TRUE;
   info.timeline_semaphore = f12.timelineSemaphore == VK_TRUE;
   info.push_descriptor = has_extension(physical, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+  info.subgroup_ballot = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0 &&
+                         (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BASIC_BIT) != 0 &&
+                         (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT) != 0;
   for (std::uint32_t i = 0; i < mem.memoryHeapCount; ++i) {
     info.heaps.push_back(
         {mem.memoryHeaps[i].size, (mem.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) != 0});

@@ -36,6 +36,8 @@ struct DeviceInfo {
   bool buffer_device_address = false;
   bool timeline_semaphore = false;
   bool push_descriptor = false;
+  // Subgroup elect and broadcast in compute shaders (sim/render.comp shares uniform loads).
+  bool subgroup_ballot = false;
   std::vector<MemoryHeap> heaps;
 
   std::string api_version_string() const;

@@ -10,6 +10,7 @@
 // spheres, into a bit set in shared memory that keeps the buffer's order (so that which of two
 // equally near surfaces wins does not depend on the culling); each pixel then tests only those.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "slamm_workgroup.glsl"
 #include "sim_intersect.glsl"
 #include "sim_texture.glsl"
@@ -64,9 +65,31 @@ bool tile_may_hit(SimPrimitive prim, vec4 tile, vec3 origin) {
   return true;
 }
 
-// Keeps primitive k when the ray o + s u enters it nearer than the best so far.
-void consider(uint k, vec3 o, vec3 u, inout float best, inout uint hit, inout vec3 n_local) {
-  const SimPrimitive prim = prims[k];
+// What the intersection test reads of primitive k.
+SimPrimitive primitive_geometry(uint k) {
+  SimPrimitive prim;
+  prim.local_from_world = prims[k].local_from_world;
+  prim.size = prims[k].size;
+  prim.kind = prims[k].kind;
+  return prim;
+}
+
+// primitive_geometry(k) where k is the same in every active lane of the subgroup (the culled
+// loop: the bit set is the workgroup's): one lane loads it and the others take it by
+// broadcast. On lavapipe each load costs every lane that runs it tens of cycles, and these 17
+// words per primitive per pixel were most of the render's time.
+SimPrimitive shared_primitive_geometry(uint k) {
+  SimPrimitive prim;
+  if (subgroupElect()) prim = primitive_geometry(k);
+  for (int r = 0; r < 3; ++r) prim.local_from_world[r] = subgroupBroadcastFirst(prim.local_from_world[r]);
+  prim.size = subgroupBroadcastFirst(prim.size);
+  prim.kind = subgroupBroadcastFirst(prim.kind);
+  return prim;
+}
+
+// Keeps primitive k (its geometry in prim) when the ray o + s u enters it nearer than the best
+// so far.
+void consider(uint k, SimPrimitive prim, vec3 o, vec3 u, inout float best, inout uint hit, inout vec3 n_local) {
   vec3 n;
   const float s = sim_intersect(prim, to_local(prim, o), rotate_to_local(prim, u), n);
   if (s < best) {
@@ -117,11 +140,11 @@ void main() {
     while (bits != 0u) {
       const uint k = 32u * w + uint(findLSB(bits));
       bits &= bits - 1u;
-      consider(k, origin, u, best, hit, n_local);
+      consider(k, shared_primitive_geometry(k), origin, u, best, hit, n_local);
     }
   }
   for (uint k = 0u; !cull && k < p.primitive_count; ++k) {
-    consider(k, origin, u, best, hit, n_local);
+    consider(k, primitive_geometry(k), origin, u, best, hit, n_local);
   }
   if (hit == 0xffffffffu) {
     depth[i] = 0.0;
