@@ -25,6 +25,7 @@
 // this frame's measurement, so the surface an object left is gone in one frame rather than
 // after W_max frames of averaging against it.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_voxel.glsl"
 
@@ -108,9 +109,17 @@ uvec2 fused(ivec3 c, uvec2 voxel, bool fuses_free_space) {
 }
 
 void main() {
+  // The brick is the workgroup's: one lane reads the list and broadcasts it (each load costs
+  // every lane that runs it tens of cycles on lavapipe).
   const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
-  if (group >= list[0]) return;
-  const uint entry = list[4 + group];
+  uvec2 listed = uvec2(0u);
+  if (subgroupElect()) {
+    listed.x = list[0];
+    if (group < listed.x) listed.y = list[4 + group];
+  }
+  listed = subgroupBroadcastFirst(listed);
+  if (group >= listed.x) return;
+  const uint entry = listed.y;
   const uint id = entry & ~SLAMM_BRICK_FUSES_FREE_SPACE;
   const uint bricks = p.n / SLAMM_BRICK;
   const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
