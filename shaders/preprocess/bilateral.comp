@@ -26,6 +26,14 @@ void main() {
     sum[j] = 0.0;
     weight[j] = 0.0;
   }
+  // A run without a valid centre writes zeros and leaves: a register whose lanes have all left
+  // skips the window's loops (an object's frames are mostly invalid outside its mask).
+  bool any_valid = false;
+  for (int j = 0; j < kRun; ++j) any_valid = any_valid || centre[j] > 0.0;
+  if (!any_valid) {
+    for (int j = 0; j < run; ++j) dst[row + uint(first.x + j)] = 0.0;
+    return;
+  }
   const float inv_s = 0.5 / (p.sigma_space * p.sigma_space);
   const float inv_r = 0.5 / (p.sigma_range * p.sigma_range);
   const int y_lo = max(first.y - p.radius, 0), y_hi = min(first.y + p.radius, size.y - 1);
@@ -36,7 +44,7 @@ void main() {
       if (d <= 0.0) continue;
       for (int j = 0; j < kRun; ++j) {
         const vec2 dp = vec2(x - (first.x + j), y - first.y);
-        if (j >= run || abs(dp.x) > float(p.radius)) continue;
+        if (j >= run || centre[j] <= 0.0 || abs(dp.x) > float(p.radius)) continue;
         const float dd = d - centre[j];
         const float w = exp(-dot(dp, dp) * inv_s - dd * dd * inv_r);
         sum[j] += w * d;
