@@ -36,7 +36,8 @@ struct DeviceInfo {
   bool buffer_device_address = false;
   bool timeline_semaphore = false;
   bool push_descriptor = false;
-  // Subgroup elect and broadcast in compute shaders (sim/render.comp shares uniform loads).
+  // Subgroup elect and broadcast in compute shaders: where all lanes read the same word, one
+  // loads it and broadcasts it (integrate.comp, sim/render.comp).
   bool subgroup_ballot = false;
   std::vector<MemoryHeap> heaps;
 

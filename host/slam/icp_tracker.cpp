@@ -36,8 +36,8 @@ IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const
                         {}}),
       partials_(context, std::uint64_t{groups(level0)} * SLAMM_ICP_TERMS * 4, engine::MemoryIntent::DeviceLocal,
                 "icp partials"),
-      marked_(context, static_cast<std::uint64_t>(level0.width) * static_cast<std::uint64_t>(level0.height) * 4, engine::MemoryIntent::DeviceLocal,
-              "icp marked reference intensity"),
+      marked_(context, static_cast<std::uint64_t>(level0.width) * static_cast<std::uint64_t>(level0.height) * 4,
+              engine::MemoryIntent::DeviceLocal, "icp marked reference intensity"),
       readback_(context, std::uint64_t{groups(level0)} * SLAMM_ICP_TERMS * 4, engine::MemoryIntent::Readback,
                 "icp readback") {}
 
