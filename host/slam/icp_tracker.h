@@ -67,8 +67,8 @@ class IcpTracker {
   IcpParams params_;
   engine::Kernel mark_;
   engine::Kernel kernel_;
-  engine::Buffer marked_;  // level 0's pixels of floats, reused by each level in turn
   engine::Buffer partials_;
+  engine::Buffer marked_;  // level 0's pixels of floats, reused by each level in turn
   engine::Buffer readback_;
 };
 
