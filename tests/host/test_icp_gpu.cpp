@@ -4,8 +4,10 @@
 
 #include <numbers>
 #include <optional>
+#include <random>
 
 #include "engine/stream.h"
+#include "host/core/gpu_image.h"
 #include "host/slam/icp_reference.h"
 #include "host/slam/icp_tracker.h"
 #include "host/slam/raycaster.h"
@@ -91,6 +93,48 @@ TEST_F(IcpGpu, ReductionMatchesReference) {
     EXPECT_LT((gpu.jtr - cpu.jtr).norm(), 1e-3 * cpu.jtr.norm() + 1e-6) << "level " << level;
     EXPECT_NEAR(gpu.error, cpu.error, 1e-3 * cpu.error + 1e-6) << "level " << level;
   }
+}
+
+// The reduction marks the reference intensity where the reference has no surface
+// (icp_mark_reference.comp) and its photometric sample trusts the mark alone. Holes punched at
+// random into a cast's maps (vertex and normal zero, intensity kept: only the vertex says they
+// are holes) must leave the GPU's sums those of the reference, which reads the vertex's w.
+TEST_F(IcpGpu, ReductionSkipsRandomHolesInTheReferenceAsTheReferenceDoes) {
+  make_volume(test::analytic_grid(test::random_scene(rng), 128, 1.6, kVolumePose));
+  const Pose a = random_motion(0.02, 2.0), b = a * random_motion(0.02, 1.5);
+  const auto ref = cast(a), live = cast(b);
+  const IcpTracker tracker(context(), kK);
+  engine::Stream s(context());
+  const Pose guess = a.inverse() * b * random_motion(0.005, 0.5);
+  auto ref_img = read_back(context(), ref.maps[0]);
+  const auto live_img = read_back(context(), live.maps[0]);
+  std::bernoulli_distribution hole(0.05);
+  std::size_t holes = 0;
+  for (std::size_t i = 0; i < ref_img.vertex.pixels.size(); ++i) {
+    if (ref_img.vertex.pixels[i].w > 0 && hole(rng)) {
+      ref_img.vertex.pixels[i] = glm::vec4(0.0f);
+      ref_img.normal.pixels[i] = glm::vec4(0.0f);
+      ++holes;
+    }
+  }
+  ASSERT_GT(holes, 500u);
+  const auto upload = [&](const auto& image, const char* name) {
+    engine::Buffer buffer(context(), image.size() * sizeof(image.pixels[0]), engine::MemoryIntent::DeviceLocal, name);
+    upload_image(context(), buffer, image);
+    return buffer;
+  };
+  const engine::Buffer vertex = upload(ref_img.vertex, "holed vertex"), normal = upload(ref_img.normal, "holed normal");
+  const engine::Buffer intensity = upload(ref_img.intensity, "intensity");
+  const TrackingLevel holed{&vertex, &normal, &intensity, ref.maps[0].intrinsics};
+  const IcpSystem gpu = tracker.reduce(s, live.pyramid()[0], holed, 0, guess);
+  const IcpSystem cpu = reference::icp_reduce({&live_img.vertex, &live_img.normal, &live_img.intensity},
+                                              {&ref_img.vertex, &ref_img.normal, &ref_img.intensity},
+                                              live.maps[0].intrinsics, tracker.params(), 0, guess);
+  ASSERT_GT(cpu.inliers, 100);
+  EXPECT_NEAR(gpu.inliers, cpu.inliers, 0.001 * cpu.inliers + 1);
+  EXPECT_LT((gpu.jtj - cpu.jtj).norm(), 1e-3 * cpu.jtj.norm());
+  EXPECT_LT((gpu.jtr - cpu.jtr).norm(), 1e-3 * cpu.jtr.norm() + 1e-6);
+  EXPECT_NEAR(gpu.error, cpu.error, 1e-3 * cpu.error + 1e-6);
 }
 
 TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
