@@ -2,9 +2,12 @@
 // known motion on the analytic scene (< 1 mm, < 0.1 deg), and failure reports.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <numbers>
 #include <optional>
 #include <random>
+#include <string>
 
 #include "engine/stream.h"
 #include "host/core/gpu_image.h"
@@ -68,15 +71,33 @@ class IcpGpu : public test::GpuTest {
     twist << translation * t.normalized(), angle_deg * std::numbers::pi / 180.0 * w.normalized();
     return exp_se3(twist);
   }
+  // Casts of a random scene from two nearby poses, and a guess of their relative motion a few
+  // millimetres off (so that J^T r is well away from zero), for the reduction tests.
+  struct CastPair {
+    CastPyramid ref, live;
+    Pose guess;
+  };
+  CastPair random_cast_pair() {
+    make_volume(test::analytic_grid(test::random_scene(rng), 128, 1.6, kVolumePose));
+    const Pose a = random_motion(0.02, 2.0), b = a * random_motion(0.02, 1.5);
+    return {cast(a), cast(b), a.inverse() * b * random_motion(0.005, 0.5)};
+  }
 };
 
+// The GPU's and the CPU's sums of one reduction agree. Float accumulation order differs (per
+// workgroup on the GPU), and a pair right at a threshold may go either way: to 0.1 %.
+void expect_systems_agree(const IcpSystem& gpu, const IcpSystem& cpu, const std::string& label) {
+  ASSERT_GT(cpu.inliers, 100) << label;
+  EXPECT_NEAR(gpu.inliers, cpu.inliers, 0.001 * cpu.inliers + 1) << label;
+  EXPECT_LT((gpu.jtj - cpu.jtj).norm(), 1e-3 * cpu.jtj.norm()) << label;
+  EXPECT_LT((gpu.jtr - cpu.jtr).norm(), 1e-3 * cpu.jtr.norm() + 1e-6) << label;
+  EXPECT_NEAR(gpu.error, cpu.error, 1e-3 * cpu.error + 1e-6) << label;
+}
+
 TEST_F(IcpGpu, ReductionMatchesReference) {
-  make_volume(test::analytic_grid(test::random_scene(rng), 128, 1.6, kVolumePose));
-  const Pose a = random_motion(0.02, 2.0), b = a * random_motion(0.02, 1.5);
-  const auto ref = cast(a), live = cast(b);
+  const auto [ref, live, guess] = random_cast_pair();
   const IcpTracker tracker(context(), kK);
   engine::Stream s(context());
-  const Pose guess = a.inverse() * b * random_motion(0.005, 0.5);
   for (int level = 0; level < 3; ++level) {
     const auto l = static_cast<std::size_t>(level);
     const IcpSystem gpu = tracker.reduce(s, live.pyramid()[l], ref.pyramid()[l], level, guess);
@@ -85,13 +106,7 @@ TEST_F(IcpGpu, ReductionMatchesReference) {
     const IcpSystem cpu = reference::icp_reduce({&live_img.vertex, &live_img.normal, &live_img.intensity},
                                                 {&ref_img.vertex, &ref_img.normal, &ref_img.intensity},
                                                 live.maps[l].intrinsics, tracker.params(), level, guess);
-    ASSERT_GT(cpu.inliers, 100) << "level " << level;
-    // Float accumulation order differs (per workgroup on the GPU), and a pair right at a
-    // threshold may go either way: agree to 0.1 %.
-    EXPECT_NEAR(gpu.inliers, cpu.inliers, 0.001 * cpu.inliers + 1) << "level " << level;
-    EXPECT_LT((gpu.jtj - cpu.jtj).norm(), 1e-3 * cpu.jtj.norm()) << "level " << level;
-    EXPECT_LT((gpu.jtr - cpu.jtr).norm(), 1e-3 * cpu.jtr.norm() + 1e-6) << "level " << level;
-    EXPECT_NEAR(gpu.error, cpu.error, 1e-3 * cpu.error + 1e-6) << "level " << level;
+    expect_systems_agree(gpu, cpu, fmt::format("level {}", level));
   }
 }
 
@@ -100,12 +115,9 @@ TEST_F(IcpGpu, ReductionMatchesReference) {
 // random into a cast's maps (vertex and normal zero, intensity kept: only the vertex says they
 // are holes) must leave the GPU's sums those of the reference, which reads the vertex's w.
 TEST_F(IcpGpu, ReductionSkipsRandomHolesInTheReferenceAsTheReferenceDoes) {
-  make_volume(test::analytic_grid(test::random_scene(rng), 128, 1.6, kVolumePose));
-  const Pose a = random_motion(0.02, 2.0), b = a * random_motion(0.02, 1.5);
-  const auto ref = cast(a), live = cast(b);
+  const auto [ref, live, guess] = random_cast_pair();
   const IcpTracker tracker(context(), kK);
   engine::Stream s(context());
-  const Pose guess = a.inverse() * b * random_motion(0.005, 0.5);
   auto ref_img = read_back(context(), ref.maps[0]);
   const auto live_img = read_back(context(), live.maps[0]);
   std::bernoulli_distribution hole(0.05);
@@ -130,11 +142,7 @@ TEST_F(IcpGpu, ReductionSkipsRandomHolesInTheReferenceAsTheReferenceDoes) {
   const IcpSystem cpu = reference::icp_reduce({&live_img.vertex, &live_img.normal, &live_img.intensity},
                                               {&ref_img.vertex, &ref_img.normal, &ref_img.intensity},
                                               live.maps[0].intrinsics, tracker.params(), 0, guess);
-  ASSERT_GT(cpu.inliers, 100);
-  EXPECT_NEAR(gpu.inliers, cpu.inliers, 0.001 * cpu.inliers + 1);
-  EXPECT_LT((gpu.jtj - cpu.jtj).norm(), 1e-3 * cpu.jtj.norm());
-  EXPECT_LT((gpu.jtr - cpu.jtr).norm(), 1e-3 * cpu.jtr.norm() + 1e-6);
-  EXPECT_NEAR(gpu.error, cpu.error, 1e-3 * cpu.error + 1e-6);
+  expect_systems_agree(gpu, cpu, fmt::format("{} holes", holes));
 }
 
 TEST_F(IcpGpu, RecoversAKnownMotionOnTheAnalyticScene) {
