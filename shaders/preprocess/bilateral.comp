@@ -44,7 +44,7 @@ void main() {
       if (d <= 0.0) continue;
       for (int j = 0; j < kRun; ++j) {
         const vec2 dp = vec2(x - (first.x + j), y - first.y);
-        if (j >= run || centre[j] <= 0.0 || abs(dp.x) > float(p.radius)) continue;
+        if (centre[j] <= 0.0 || abs(dp.x) > float(p.radius)) continue;  // 0 past the run's end too
         const float dd = d - centre[j];
         const float w = exp(-dot(dp, dp) * inv_s - dd * dd * inv_r);
         sum[j] += w * d;

@@ -3,21 +3,14 @@
 // n = normalize((V(u+1,v) - V(u-1,v)) x (V(u,v+1) - V(u,v-1))), turned to face the camera.
 // Invalid (0,0,0,0) at the border, next to an invalid vertex, or across a depth jump larger
 // than normal_jump_ratio * depth; w = 1 marks a valid normal.
-// It reads the five depths and rebuilds their vertices as vertex_map.comp does (the same
-// expression, so the same floats) rather than reading five vertices: on lavapipe a load costs
+// It reads the five depths and rebuilds their vertices with vertex_map.comp's slamm_vertex
+// (preprocess_common.glsl) rather than reading five vertices: on lavapipe a load costs
 // each lane tens of cycles, and a vec4 is four of them, so this pass took 8x the vertex map's
 // time; rebuilding is a few multiplies.
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
 layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
-
-// vertex_map.comp's vertex of pixel (x, y) at depth d (0 where d is invalid).
-vec4 vertex_at(int x, int y, float d) {
-  if (d <= 0.0) return vec4(0.0);
-  const vec4 k = p.intrinsics;
-  return vec4((float(x) - k.z) / k.x * d, (float(y) - k.w) / k.y * d, d, 1.0);
-}
 layout(std430, binding = 1) writeonly buffer Normal { vec4 normal[]; };
 
 void main() {
@@ -30,11 +23,11 @@ void main() {
     normal[i] = vec4(0.0);
     return;
   }
-  const vec4 c = vertex_at(pixel.x, pixel.y, depth[i]);
-  const vec4 l = vertex_at(pixel.x - 1, pixel.y, depth[i - 1u]);
-  const vec4 r = vertex_at(pixel.x + 1, pixel.y, depth[i + 1u]);
-  const vec4 u = vertex_at(pixel.x, pixel.y - 1, depth[i - w]);
-  const vec4 d = vertex_at(pixel.x, pixel.y + 1, depth[i + w]);
+  const vec4 c = slamm_vertex(pixel, depth[i]);
+  const vec4 l = slamm_vertex(pixel + ivec2(-1, 0), depth[i - 1u]);
+  const vec4 r = slamm_vertex(pixel + ivec2(1, 0), depth[i + 1u]);
+  const vec4 u = slamm_vertex(pixel + ivec2(0, -1), depth[i - w]);
+  const vec4 d = slamm_vertex(pixel + ivec2(0, 1), depth[i + w]);
   const float limit = p.normal_jump_ratio * c.z;
   const bool valid = c.w > 0.0 && l.w > 0.0 && r.w > 0.0 && u.w > 0.0 && d.w > 0.0 &&
                      abs(l.z - c.z) <= limit && abs(r.z - c.z) <= limit &&

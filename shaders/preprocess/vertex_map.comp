@@ -11,11 +11,5 @@ void main() {
   ivec2 pixel;
   uint i;
   if (!slamm_pixel(pixel, i)) return;
-  const float d = depth[i];
-  if (d <= 0.0) {
-    vertex[i] = vec4(0.0);
-    return;
-  }
-  const vec4 k = p.intrinsics;
-  vertex[i] = vec4((float(pixel.x) - k.z) / k.x * d, (float(pixel.y) - k.w) / k.y * d, d, 1.0);
+  vertex[i] = slamm_vertex(pixel, depth[i]);
 }

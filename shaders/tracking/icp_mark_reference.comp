@@ -6,7 +6,7 @@
 // tens of cycles and loads are most of the reduction's time. Run once per pyramid level of a
 // track, before its iterations.
 #extension GL_GOOGLE_include_directive : require
-#include "slamm_workgroup.glsl"
+#include "slamm_index.glsl"
 #include "icp_push.h"
 
 layout(push_constant) uniform PushBlock { IcpPush p; };
@@ -15,7 +15,7 @@ layout(std430, binding = 1) readonly buffer RefIntensity { float ref_intensity[]
 layout(std430, binding = 2) writeonly buffer Marked { float marked[]; };
 
 void main() {
-  const uint i = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * kLocalX + gl_GlobalInvocationID.x;
+  const uint i = slamm_linear_index();
   if (i >= p.size.x * p.size.y) return;
   marked[i] = ref_vertex[i].w > 0.0 ? ref_intensity[i] : -1.0;
 }
