@@ -10,7 +10,6 @@
 #include <string>
 
 #include "engine/stream.h"
-#include "host/core/gpu_image.h"
 #include "host/slam/icp_reference.h"
 #include "host/slam/icp_tracker.h"
 #include "host/slam/raycaster.h"
@@ -130,13 +129,9 @@ TEST_F(IcpGpu, ReductionSkipsRandomHolesInTheReferenceAsTheReferenceDoes) {
     }
   }
   ASSERT_GT(holes, 500u);
-  const auto upload = [&](const auto& image, const char* name) {
-    engine::Buffer buffer(context(), image.size() * sizeof(image.pixels[0]), engine::MemoryIntent::DeviceLocal, name);
-    upload_image(context(), buffer, image);
-    return buffer;
-  };
-  const engine::Buffer vertex = upload(ref_img.vertex, "holed vertex"), normal = upload(ref_img.normal, "holed normal");
-  const engine::Buffer intensity = upload(ref_img.intensity, "intensity");
+  const engine::Buffer vertex = device_from(ref_img.vertex, "holed vertex");
+  const engine::Buffer normal = device_from(ref_img.normal, "holed normal");
+  const engine::Buffer intensity = device_from(ref_img.intensity, "intensity");
   const TrackingLevel holed{&vertex, &normal, &intensity, ref.maps[0].intrinsics};
   const IcpSystem gpu = tracker.reduce(s, live.pyramid()[0], holed, 0, guess);
   const IcpSystem cpu = reference::icp_reduce({&live_img.vertex, &live_img.normal, &live_img.intensity},

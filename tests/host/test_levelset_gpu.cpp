@@ -101,12 +101,6 @@ class LevelSetGpu : public test::GpuTest {
   LevelSetParams params;
   std::mt19937 rng{test::fresh_seed()};
 
-  template <class T>
-  Buffer device_from(const Image<T>& image, const char* name) {
-    Buffer b(context(), image.size() * sizeof(T), MemoryIntent::DeviceLocal, name);
-    upload_image(context(), b, image);
-    return b;
-  }
   // Records fn after a poison fill of `out` and waits.
   template <class Fn>
   void run_poisoned(const Buffer& out, Fn&& fn) {

@@ -50,12 +50,6 @@ class PreprocessGpu : public test::GpuTest {
   Buffer device(std::size_t bytes, const char* name) {
     return Buffer(context(), bytes, MemoryIntent::DeviceLocal, name);
   }
-  template <class T>
-  Buffer device_from(const Image<T>& image, const char* name) {
-    Buffer b = device(image.size() * sizeof(T), name);
-    upload_image(context(), b, image);
-    return b;
-  }
   // Runs fn between a poison fill of `out` and the download.
   template <class T, class Fn>
   Image<T> run(const Buffer& out, int w, int h, Fn&& fn) {

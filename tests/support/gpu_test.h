@@ -11,6 +11,8 @@
 
 #include "engine/buffer.h"
 #include "engine/context.h"
+#include "host/core/gpu_image.h"
+#include "host/core/image.h"
 
 namespace slamm::test {
 
@@ -21,6 +23,13 @@ class GpuTest : public ::testing::Test {
   void SetUp() override;
   void TearDown() override;
   engine::Context& context() { return shared_context(); }
+  // A device-local buffer holding `image`.
+  template <class T>
+  engine::Buffer device_from(const Image<T>& image, const char* name) {
+    engine::Buffer b(context(), image.size() * sizeof(T), engine::MemoryIntent::DeviceLocal, name);
+    upload_image(context(), b, image);
+    return b;
+  }
 
  private:
   std::size_t errors_before_ = 0;
