@@ -238,7 +238,10 @@ TEST_F(DefaultScene, ApproachAndPokeAreStraightToolLines) {
 }
 
 // The grasped object stays in the head camera's image and depth range while it is turned,
-// for at least a recording's length (500 frames at 20 FPS).
+// for at least a recording's length (500 frames at 20 FPS); the hand stays beside it in the
+// image (its direction from the object nearly square to the line of sight: from above it hid
+// most of the figure) while the object spins, so that every side comes round to face the
+// camera, and it tilts the object's ends into view.
 TEST_F(DefaultScene, GraspedObjectIsShownToTheCameraFromAllSides) {
   const sim::Camera& cam = scene_->camera;
   for (const ScenePlan& p : *plans_) {
@@ -258,13 +261,16 @@ TEST_F(DefaultScene, GraspedObjectIsShownToTheCameraFromAllSides) {
     const Eigen::Isometry3d T_base_box = T_base_world * p.estimate.T_world_object;
     const Eigen::Isometry3d T_endpoint_object =
         robot::endpoint_pose(arm, approach->path.back()).inverse() * T_base_box;
-    const Eigen::Isometry3d T_camera_base =
-        (T_base_world * sim::camera_pose_in_world(*scene_, model_->head())).inverse();
+    const Eigen::Isometry3d T_base_camera = T_base_world * sim::camera_pose_in_world(*scene_, model_->head());
+    const Eigen::Isometry3d T_camera_base = T_base_camera.inverse();
     const double duration = view->samples.back().t - view->samples.front().t;
-    double yaw_lo = 0, yaw_hi = 0, tilt_hi = 0;
-    int outside = 0;
-    const Eigen::Matrix3d R0 =
-        (robot::endpoint_pose(arm, view->samples.front().q) * T_endpoint_object).linear();
+    // In the object's frame: the hand's direction (fixed) and the camera's, whose azimuth
+    // about the hand's says which side faces the camera.
+    const Eigen::Vector3d hand = -T_endpoint_object.linear().transpose().col(2);
+    const Eigen::Vector3d across = hand.unitOrthogonal(), across2 = hand.cross(across);
+    std::vector<double> azimuths;
+    double elevation_lo = 180, elevation_hi = 0;
+    int outside = 0, hand_beside = 0;
     for (const TimedWaypoint& w : view->samples) {
       const Eigen::Isometry3d T_base_object = robot::endpoint_pose(arm, w.q) * T_endpoint_object;
       const Eigen::Vector3d pc = T_camera_base * T_base_object.translation();
@@ -272,22 +278,31 @@ TEST_F(DefaultScene, GraspedObjectIsShownToTheCameraFromAllSides) {
       if (pc.z() < cam.min_depth || pc.z() > cam.max_depth || u < 0 || v < 0 || u > cam.width ||
           v > cam.height)
         ++outside;
-      const Eigen::Matrix3d dR = T_base_object.linear() * R0.transpose();
-      const double yaw = std::atan2(dR(1, 0), dR(0, 0));
-      yaw_lo = std::min(yaw_lo, yaw);
-      yaw_hi = std::max(yaw_hi, yaw);
-      tilt_hi = std::max(tilt_hi, std::acos(std::clamp(dR(2, 2), -1.0, 1.0)));
+      const Eigen::Vector3d c = (T_base_object.inverse() * T_base_camera.translation()).normalized();
+      const double elevation = std::acos(std::clamp(c.dot(hand), -1.0, 1.0)) / kDeg;  // 90: side-on
+      elevation_lo = std::min(elevation_lo, elevation);
+      elevation_hi = std::max(elevation_hi, elevation);
+      hand_beside += elevation > 70;
+      azimuths.push_back(std::atan2(c.dot(across2), c.dot(across)));
     }
+    // The widest arc of azimuths seen: 360 degrees less the largest gap between them.
+    std::sort(azimuths.begin(), azimuths.end());
+    double gap = azimuths.front() + 2 * std::numbers::pi - azimuths.back();
+    for (std::size_t i = 1; i < azimuths.size(); ++i) gap = std::max(gap, azimuths[i] - azimuths[i - 1]);
+    const double arc = 360 - gap / kDeg;
+    const double beside = static_cast<double>(hand_beside) / static_cast<double>(view->samples.size());
     std::printf(
-        "[ measure  ] %s view: %.1f s (%d frames at %.0f FPS), %d/%d keyframes, object turned "
-        "%.0f..%+.0f deg about the vertical, tilted up to %.0f deg, %d samples off-image\n",
+        "[ measure  ] %s view: %.1f s (%d frames at %.0f FPS), %d/%d keyframes, sides facing the "
+        "camera over %.0f deg about the gripper's axis, the line of sight %.0f..%.0f deg from the "
+        "hand's direction, over 70 deg in %.0f %% of the samples, %d samples off-image\n",
         p.object.c_str(), duration, static_cast<int>(std::lround(duration * cam.fps)), cam.fps,
-        plan.view_keyframes_reached, plan.view_keyframes_requested, yaw_lo / kDeg, yaw_hi / kDeg,
-        tilt_hi / kDeg, outside);
+        plan.view_keyframes_reached, plan.view_keyframes_requested, arc, elevation_lo, elevation_hi,
+        100 * beside, outside);
     EXPECT_GE(duration, planner_->options().view.duration_s() - 1e-6);
     EXPECT_EQ(outside, 0);
-    EXPECT_GE(yaw_hi - yaw_lo, 270 * kDeg);  // the sides all come round
-    EXPECT_GE(tilt_hi, 20 * kDeg);           // and the top and underside tilt into view
+    EXPECT_GE(arc, 300);                            // the sides all come round
+    EXPECT_GE(beside, 0.7);                         // with the hand beside the object
+    EXPECT_GE(elevation_hi - elevation_lo, 40);     // and the ends tilt into view
   }
 }
 
