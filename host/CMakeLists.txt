@@ -31,6 +31,7 @@ add_library(slamm_host STATIC
   objects/object_learner.cpp
   objects/object_model.cpp
   objects/object_pixels.cpp
+  objects/robot_exclusion.cpp
   objects/signed_distance.cpp
   objects/tracking_domain.cpp
   pipeline/candidate_box.cpp

@@ -128,8 +128,7 @@ ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<
     ++lost_reasons_["the model is empty"];
     return {.failure = "the model is empty"};
   }
-  Image<std::uint32_t> exclude;
-  if (!robot.pixels.empty()) exclude = from_mat(dilated(to_mat(robot), config_.robot_margin_px));
+  const Image<std::uint32_t> exclude = robot_exclusion(robot, *frame.depth, config_.pixels.depth_scale, config_.robot);
   last_mask_ = mask_from(frame, prediction.silhouette, exclude);
   bool found = false;
   if (lost_streak_ > 0 && !guess) {

@@ -24,6 +24,7 @@
 #include "host/objects/object_appearance.h"
 #include "host/objects/object_model.h"
 #include "host/objects/object_pixels.h"
+#include "host/objects/robot_exclusion.h"
 #include "host/verify/candidate_footprint.h"
 
 namespace slamm::objects {
@@ -47,7 +48,7 @@ struct ObjectLearnerConfig {
   double min_appearance_share = 0.5;
   ObjectPixelParams pixels;
   int inflate_px = 12;      // the silhouette's margin: ~2 cm at 1 m, what an object slides in a frame
-  int robot_margin_px = 6;  // beyond the self-mask's own dilation: a finger touching the object
+  RobotExclusionParams robot;  // a finger touching the object; what is in front of the robot
   // Re-acquisition: once the object is lost (the hand hid it while pushing it away), it is
   // looked for this far around its last silhouette, among the pixels that moved.
   int search_px = 90;       // ~15 cm at 1 m
@@ -74,10 +75,11 @@ class ObjectLearner {
   // many frames contributed.
   int seed(const std::vector<LearnerFrame>& frames, const std::vector<cv::Mat1i>& labels, int label);
 
-  // Tracks and fuses one live frame; `robot` is the self-mask (non-zero = robot; may be
-  // empty); `moved` (255 = the scene changed there, Gamma's motion; may be empty) tells when
-  // the object starts to move (until then it is fused where it stands, without E) and is where
-  // a lost object is looked for. `guess`: where the object is predicted to be (the hand that
+  // Tracks and fuses one live frame; `robot` is the self-mask (non-zero = robot, the value the
+  // depth in mm of its nearest surface, as RobotSelfMask makes it; may be empty); `moved`
+  // (255 = the scene changed there, Gamma's motion; may be empty) tells when the object starts
+  // to move (until then it is fused where it stands, without E) and is where a lost object is
+  // looked for. `guess`: where the object is predicted to be (the hand that
   // carries it, GraspFollower): E starts there and is guided by it (TrackOptions::guided),
   // and a lost object is not searched for.
   ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,

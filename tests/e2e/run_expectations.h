@@ -21,6 +21,10 @@ struct RunExpectation {
   std::map<std::string, std::string> rejected;   // truth name -> how its reason starts
   int within_3mm = 0;                            // models with a mean shape error <= 3 mm
   double worst_mm = 10;                          // no model beyond this
+  // With --grasp: the object that was grasped, held to the end and turned before the camera,
+  // and the least share of its four sides that its model covers (surface_coverage).
+  std::string grasped;
+  double grasped_least_side = 0;
 };
 
 inline void expect_valid_glb(const std::filesystem::path& glb) {
@@ -59,6 +63,12 @@ inline void expect_run(const std::filesystem::path& out, const RunExpectation& e
     EXPECT_TRUE(std::filesystem::exists(out / o["ply"].get<std::string>())) << name;
     const double e = o["surface_error_mm"];
     within += e <= 3.0;
+    if (name == expected.grasped) {
+      EXPECT_EQ(o["action"], "grasp") << o.dump(1);
+      EXPECT_EQ(o["grasp"]["result"], "held") << o.dump(1);
+      EXPECT_GE(o["surface_coverage"]["least_side"].get<double>(), expected.grasped_least_side) << o.dump(1);
+      EXPECT_LE(e, 3.0) << o.dump(1);
+    }
     EXPECT_LT(e, expected.worst_mm) << name;
   }
   EXPECT_EQ(learned, expected.objects);

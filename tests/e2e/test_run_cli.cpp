@@ -16,17 +16,21 @@ namespace {
 using test::run_slamm;
 using test::TempDir;
 
-TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheet) {
+TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheetAndLearnsTheGraspedFigureAllRound) {
   const TempDir out;
-  const auto r = run_slamm("run --out '" + out.path().string() + "' --explore-frames 60");
+  const auto r = run_slamm("run --out '" + out.path().string() + "' --explore-frames 60 --grasp");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   // Issue 6 asks for every model within 3 mm. Since a still object is fused where it stands
-  // (not tracked) all six are: 0.2-0.8 mm in session 11's run with --grasp; the blue box,
-  // tracked while it stood still, was 4.5-6.2 mm before.
+  // (not tracked) all six are: 0.2-1.4 mm in session 20's run; the blue box, tracked while it
+  // stood still, was 4.5-6.2 mm before. The figure is grasped and turned before the camera
+  // with the hand beside it: its least covered side 0.55 (0.34-0.42 with the hand above it
+  // and the fingers' margin over most of it), at 1.1 mm.
   test::expect_run(out.path(),
                    {.objects = {"gray_box", "tape_dispenser", "yellow_button", "green_android", "blue_box", "yellow_figure"},
                     .rejected = {{"white_paper", "no motion in its footprint"}},
-                    .within_3mm = 6},
+                    .within_3mm = 6,
+                    .grasped = "yellow_figure",
+                    .grasped_least_side = 0.5},
                    r.out);
 }
 
