@@ -19,6 +19,7 @@ add_library(slamm_host STATIC
   io/tum_dataset.cpp
   mesh/marching_cubes.cpp
   mesh/mesh_components.cpp
+  mesh/mesh_views.cpp
   mesh/marching_cubes_tables.cpp
   objects/colour_histograms.cpp
   objects/contour_alignment.cpp

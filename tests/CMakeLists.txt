@@ -77,6 +77,7 @@ slamm_test(test_candidate_verdicts "unit" host/test_candidate_verdicts.cpp)
 slamm_test(test_grasp_drop "unit" host/test_grasp_drop.cpp)
 slamm_test(test_grasp_follower "unit" host/test_grasp_follower.cpp)
 slamm_test(test_marching_cubes "unit" host/test_marching_cubes.cpp)
+slamm_test(test_mesh_views "unit" host/test_mesh_views.cpp)
 slamm_test(test_mesh_files "unit" host/test_mesh_files.cpp)
 # The export tests run the Khronos glTF validator (npm gltf-validator in tools/node_modules,
 # installed by cmake/setup-debian.sh) through Node and fail, not skip, when either is missing.

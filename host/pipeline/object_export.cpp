@@ -7,6 +7,7 @@
 #include "host/io/gltf_writer.h"
 #include "host/io/image_io.h"
 #include "host/io/ply_writer.h"
+#include "host/mesh/mesh_views.h"
 
 namespace slamm {
 
@@ -45,6 +46,9 @@ ObjectFiles export_object(const std::filesystem::path& out, int id, const std::s
   cv::Mat1b g8;
   g.convertTo(g8, CV_8U, 255.0);
   io::write_image_atomic(out / "figures" / (stem + "_model.png"), g8);
+  // The mesh from four sides: whether the model is closed (a grasped object turned before
+  // the camera) or only seen from where the camera stood.
+  io::write_image_atomic(out / "figures" / (stem + "_views.png"), mesh_views(mesh));
   return files;
 }
 

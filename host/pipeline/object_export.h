@@ -1,7 +1,8 @@
 // Writing what was learned of one verified object: OUT/objects/object_NN.glb (the mesh in the
 // object's frame, the node posed at T_wi: the object where the run last saw it), .ply (the
-// same mesh in world coordinates, PLY having no poses), and two figures of the paper's kinds:
-// the tracking mask over the live image and the Phong-shaded ray cast of the model.
+// same mesh in world coordinates, PLY having no poses), two figures of the paper's kinds - the
+// tracking mask over the live image and the Phong-shaded ray cast of the model - and the mesh
+// seen from four sides (host/mesh/mesh_views.h).
 #pragma once
 
 #include <filesystem>
