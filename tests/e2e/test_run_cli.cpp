@@ -23,8 +23,8 @@ TEST(RunCli, VerifiesTheObjectsThatMoveAndRejectsTheSheetAndLearnsTheGraspedFigu
   // Issue 6 asks for every model within 3 mm. Since a still object is fused where it stands
   // (not tracked) all six are: 0.2-1.4 mm in session 20's run; the blue box, tracked while it
   // stood still, was 4.5-6.2 mm before. The figure is grasped and turned before the camera
-  // with the hand beside it: its least covered side 0.55 (0.34-0.42 with the hand above it
-  // and the fingers' margin over most of it), at 1.1 mm.
+  // with the hand beside it: its least covered side 0.55 at 1.1 mm (0.39-0.42 with the hand
+  // above it, 0.34 beside it but with the fingers' margin over most of it).
   test::expect_run(out.path(),
                    {.objects = {"gray_box", "tape_dispenser", "yellow_button", "green_android", "blue_box", "yellow_figure"},
                     .rejected = {{"white_paper", "no motion in its footprint"}},
