@@ -1,7 +1,7 @@
 // The pixels an object's learner leaves to the robot (host/objects/robot_exclusion.h): a
 // finger's own pixels and what lies at its depth or behind it within the margin stay the
 // robot's; what is clearly nearer than the finger - a held object in front of it - does not,
-// nor does anything beyond the margin.
+// nor does anything beyond the margin, wherever the finger is in the image (at its edges too).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,8 @@ TEST(RobotExclusion, KeepsWhatIsInFrontOfTheRobotAndExcludesTheRestWithinTheMarg
   for (int trial = 0; trial < 20; ++trial) {
     const int w = 80, h = 60;
     // A vertical finger 8-15 px wide at 0.6-1.2 m; the self-mask holds its depth in mm.
-    const int x0 = 20 + static_cast<int>(20 * u(rng)), width = 8 + static_cast<int>(8 * u(rng));
+    // Anywhere across the image, its edges too (the work is confined to the robot's box).
+    const int width = 8 + static_cast<int>(8 * u(rng)), x0 = static_cast<int>((w - width) * u(rng));
     const auto finger_mm = static_cast<std::uint32_t>(600 + 600 * u(rng));
     Image<std::uint32_t> robot(w, h, 0u);
     for (int y = 0; y < h; ++y) {
@@ -67,9 +68,10 @@ TEST(RobotExclusion, TheNearestLinkWithinTheMarginDecides) {
   EXPECT_EQ(out.at(25, 2), 0u) << "beyond the margin";
 }
 
-TEST(RobotExclusion, NoSelfMaskExcludesNothingAndSizesMustAgree) {
+TEST(RobotExclusion, NoSelfMaskOrNoRobotInViewExcludesNothingAndSizesMustAgree) {
   const Image<std::uint16_t> depth(10, 10, std::uint16_t{700});
   EXPECT_TRUE(robot_exclusion({}, depth, 0.001f).pixels.empty());
+  EXPECT_TRUE(robot_exclusion(Image<std::uint32_t>(10, 10, 0u), depth, 0.001f).pixels.empty());
   EXPECT_THROW(robot_exclusion(Image<std::uint32_t>(10, 9, 1u), depth, 0.001f), std::invalid_argument);
 }
 
