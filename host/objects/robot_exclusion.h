@@ -25,8 +25,8 @@ struct RobotExclusionParams {
 
 // Non-zero where the robot may be. `robot`: the self-mask (non-zero = robot, the value its
 // nearest surface's depth in mm); empty, or without a robot pixel, gives an empty result
-// (nothing excluded). `depth` has
-// the frame's raw readings (0 = none), `depth_scale` metres per unit.
+// (nothing excluded). `depth` has the frame's raw readings (0 = none), `depth_scale` metres
+// per unit.
 Image<std::uint32_t> robot_exclusion(const Image<std::uint32_t>& robot, const Image<std::uint16_t>& depth,
                                      float depth_scale, const RobotExclusionParams& params = {});
 
