@@ -1,5 +1,6 @@
 // One grasp candidate made into an untimed plan: transit -> approach -> close -> lift ->
-// carry -> view. The cheap checks (IK, straight lines) come before the transit's RRT-Connect.
+// carry -> view, and to put the object back: carry -> place -> open -> retreat (the lift and the
+// approach backwards, so the object goes down where it stood). The cheap checks (IK, straight lines) come before the transit's RRT-Connect.
 #include <algorithm>
 
 #include "robot/kinematics/forward_kinematics.h"
@@ -7,7 +8,7 @@
 
 namespace slamm::planning {
 
-std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& g) {
+std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& g, bool put_back) {
   const PlannerOptions& o = ctx.options();
   const robot::RobotModel& model = ctx.planner.collision_model().model();
   const auto& grip = model.description().gripper(ctx.side);
@@ -70,6 +71,8 @@ std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate
   if (!to_view) return std::nullopt;
   const auto to_pre = ctx.transit(in_free_space, ctx.q_current(), back->front());
   if (!to_pre) return std::nullopt;
+  std::optional<std::vector<JointVector>> to_lifted;
+  if (put_back && !(to_lifted = ctx.transit(carrying, views.path.back(), up->back()))) return std::nullopt;
 
   ManipulationPlan plan;
   plan.kind = PlanKind::grasp;
@@ -86,6 +89,13 @@ std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate
   plan.segments.push_back({SegmentKind::lift, *up, {}, holding, lift, false});
   plan.segments.push_back({SegmentKind::carry, *to_view, {}, holding, carry, false});
   plan.segments.push_back({SegmentKind::view, views.path, {}, holding, carry, false});
+  if (put_back) {
+    plan.segments.push_back({SegmentKind::carry, *to_lifted, {}, holding, carry, false});
+    plan.segments.push_back({SegmentKind::place, {up->rbegin(), up->rend()}, {}, holding, lift, false});
+    // Checked open, at its end: the fingers only move away from the object.
+    plan.segments.push_back({SegmentKind::open_gripper, {*q_grasp}, {}, open, contact, true});
+    plan.segments.push_back({SegmentKind::retreat, {back->rbegin(), back->rend()}, {}, open, contact, true});
+  }
   return plan;
 }
 

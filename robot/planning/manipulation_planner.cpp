@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <numbers>
 #include <vector>
 
 #include "robot/kinematics/forward_kinematics.h"
@@ -50,6 +51,8 @@ std::optional<PlanFailure> check_input(const robot::RobotModel& model, const Pla
     return bad("target extents must be finite and positive");
   if (!finite_state(r.current)) return bad("current robot state is not finite");
   if (r.T_world_camera && !is_rigid(*r.T_world_camera)) return bad("camera pose is not rigid");
+  if (r.grasp.closing_across && !(r.grasp.closing_across->allFinite() && r.grasp.closing_across->norm() > 1e-9))
+    return bad("the earlier grasp's closing direction is not a finite non-zero vector");
   clamped = r.current;
   for (robot::Side s : robot::kSides) {
     const robot::ArmModel& arm = model.arm(s);
@@ -60,6 +63,13 @@ std::optional<PlanFailure> check_input(const robot::RobotModel& model, const Pla
     q = q.cwiseMax(arm.lower).cwiseMin(arm.upper);
   }
   return std::nullopt;
+}
+
+// Whether the candidate's fingers close far enough from an earlier grasp's (GraspRequest).
+bool across(const GraspCandidate& g, const GraspRequest& r, const Eigen::Isometry3d& T_base_world) {
+  if (!r.closing_across) return true;
+  const Eigen::Vector3d before = (T_base_world.linear() * *r.closing_across).normalized();
+  return std::abs(g.grasp.linear().col(1).dot(before)) <= std::cos(r.min_angle_deg * std::numbers::pi / 180);
 }
 
 }  // namespace
@@ -150,7 +160,8 @@ PlanOutcome ManipulationPlanner::plan(const PlanningScene& scene,
           const auto gripper = gripper_geometry(robot_, side);
           for (const GraspCandidate& g :
                generate_grasps(box, gripper, table_z, shoulder(arm), options_.grasp)) {
-            if ((plan = plan_grasp(ctx, g))) break;
+            if (!across(g, request.grasp, T_base_world)) continue;
+            if ((plan = plan_grasp(ctx, g, request.grasp.put_back))) break;
           }
         } else {
           const auto gripper = gripper_geometry(robot_, side);

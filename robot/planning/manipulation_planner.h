@@ -1,7 +1,8 @@
 // Manipulation planning (paper section III-B), the entry point: given an object's pose and
 // extents, the scene and the robot's current state, a timed plan for one arm - a grasp
 // (transit to the pre-grasp, straight approach, close, lift, carry in front of the head
-// camera and turn it through views of all its sides) where the gripper fits the object and
+// camera and turn it through views of all its sides; if asked, carry it back, put it down and
+// let go) where the gripper fits the object and
 // IK finds a collision-free grasp, else a poke (transit to the start beside the object,
 // straight push through it, retreat) - or a typed failure. Nothing inside throws out of
 // plan(): OMPL runs inside joint_space_planner, which turns its exceptions into statuses.
@@ -41,6 +42,18 @@ struct PlannerOptions {
   JointPlanOptions joint;
 };
 
+// What a grasp does beyond lifting the object and turning it in front of the camera.
+struct GraspRequest {
+  // After the views, carry the object back, set it down where it was taken, let go and retreat
+  // to the pre-grasp: a second grasp can then hold it where these fingers hid it.
+  bool put_back = false;
+  // An earlier grasp's fingers closed along this direction (world frame, either sign): only
+  // grasps whose closing axis is at least min_angle_deg from it are tried, so that what those
+  // fingers covered is in view this time.
+  std::optional<Eigen::Vector3d> closing_across;
+  double min_angle_deg = 60;
+};
+
 struct PlanRequest {
   ObjectEstimate target;      // world frame: pose of the box centre, extents, kind if known
   robot::RobotState current;  // both arms, head, grippers
@@ -49,6 +62,7 @@ struct PlanRequest {
   std::optional<Eigen::Isometry3d> T_world_camera;
   bool allow_grasp = true;
   std::optional<robot::Side> arm;  // only this arm (default: the nearer first, then the other)
+  GraspRequest grasp;
 };
 
 class ManipulationPlanner {

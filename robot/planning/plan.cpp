@@ -40,6 +40,10 @@ const char* to_string(SegmentKind kind) {
       return "poke";
     case SegmentKind::retreat:
       return "retreat";
+    case SegmentKind::place:
+      return "place";
+    case SegmentKind::open_gripper:
+      return "open gripper";
   }
   return "unknown";
 }

@@ -41,7 +41,9 @@ enum class SegmentKind {
   carry,          // joint-space motion to the view start, object held
   view,           // turning the object in front of the head camera
   poke,           // Cartesian line through the object, fingers closed
-  retreat,        // Cartesian line up after the poke
+  retreat,        // Cartesian line up after the poke, or back to the pre-grasp after a release
+  place,          // Cartesian line down to where the grasp took the object, object held
+  open_gripper,   // the arm holds still while the fingers let go of the placed object
 };
 const char* to_string(SegmentKind kind);
 

@@ -40,10 +40,11 @@ std::vector<PlanCommand> plan_commands(const ManipulationPlan& plan) {
     label.clear();
   };
   for (const PlanSegment& s : plan.segments) {
-    if (s.kind == SegmentKind::close_gripper) {
+    if (s.kind == SegmentKind::close_gripper || s.kind == SegmentKind::open_gripper) {
       flush();
-      holding = true;
-      out.push_back({PlanCommand::Kind::gripper, side, GripperAction::close, {}, "gripper close", holding});
+      holding = s.kind == SegmentKind::close_gripper;
+      out.push_back({PlanCommand::Kind::gripper, side, holding ? GripperAction::close : GripperAction::open, {},
+                     holding ? "gripper close" : "gripper open (put back)", holding});
       continue;
     }
     // A segment's first sample repeats the previous one's last.

@@ -1,6 +1,7 @@
 // A timed plan as the commands a RobotInterface (robot/hardware) takes, in order: the gripper
 // set for the plan's start (closed for a poke, open for a grasp), then one joint trajectory
-// per run of arm motion, split where the gripper closes on the object. `slamm sim` and the
+// per run of arm motion, split where the gripper closes on the object and where it lets go of
+// it (a grasp that puts its object back). `slamm sim` and the
 // tests that execute plans use this one conversion, so a test executes what the program does.
 #pragma once
 
@@ -20,8 +21,8 @@ struct PlanCommand {
   hardware::GripperAction grip = hardware::GripperAction::close;  // gripper
   hardware::JointTrajectory trajectory;                           // trajectory
   std::string label;  // "gripper close", "transit+poke+retreat", ...
-  // A grasp's close on its object, and every command after it: the fingers should hold the
-  // object from here on (what a backend watches to tell that it was dropped).
+  // A grasp's close on its object, and every command after it until the fingers open to put it
+  // back: the fingers should hold the object (what a backend watches to tell that it was dropped).
   bool holds_object = false;
 };
 

@@ -39,7 +39,8 @@ void time_plan(ManipulationPlan& plan, const robot::ArmModel& arm, const TimingL
       case SegmentKind::approach:
       case SegmentKind::lift:
       case SegmentKind::poke:
-      case SegmentKind::retreat: {
+      case SegmentKind::retreat:
+      case SegmentKind::place: {
         const double speed = s.kind == SegmentKind::approach ? o.approach_speed
                              : s.kind == SegmentKind::poke   ? o.poke_speed
                                                              : o.lift_speed;
@@ -48,6 +49,7 @@ void time_plan(ManipulationPlan& plan, const robot::ArmModel& arm, const TimingL
         break;
       }
       case SegmentKind::close_gripper:
+      case SegmentKind::open_gripper:
         s.samples = hold(s.path.front(), t, o.gripper_close_s, o.sample_dt);
         break;
     }

@@ -54,7 +54,8 @@ struct ArmContext {
 };
 
 // A complete untimed plan for one candidate, or nothing (the reason is in the tally).
-std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& grasp);
+// `put_back`: GraspRequest::put_back.
+std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& grasp, bool put_back);
 std::optional<ManipulationPlan> plan_poke(ArmContext& ctx, const PokeCandidate& poke);
 
 }  // namespace slamm::planning

@@ -76,7 +76,15 @@ class DefaultScene : public ::testing::Test {
       r.T_world_camera = sim::camera_pose_in_world(*scene_, model_->head());
       p.outcome = planner_->plan(p.scene, r);
       if (p.outcome->ok()) p.ms = p.outcome->plan().timings.total_ms;
-      plans_->push_back(std::move(p));
+      plans_->push_back(p);
+      // The figure's grasp once more, put back after its views: every test checks it too.
+      if (o.name == "yellow_figure") {
+        r.grasp.put_back = true;
+        p.object = o.name + " (put back)";
+        p.outcome = planner_->plan(p.scene, r);
+        if (p.outcome->ok()) p.ms = p.outcome->plan().timings.total_ms;
+        plans_->push_back(std::move(p));
+      }
     }
   }
   static void TearDownTestSuite() {
@@ -113,7 +121,8 @@ TEST_F(DefaultScene, EveryObjectGetsAPlanGraspWhereTheGripperFits) {
   }
   std::printf("[ measure  ] %.1f ms per plan on average over %zu objects\n",
               total_ms / static_cast<double>(plans_->size()), plans_->size());
-  EXPECT_EQ(grasps, 1);  // the paper's scene: one yellow figure to grasp, the rest to poke
+  // The paper's scene: one yellow figure to grasp (held, and put back), the rest to poke.
+  EXPECT_EQ(grasps, 2);
 }
 
 // Re-checks every plan between its timed samples at 5 mm / 0.5 deg (finer than the planner's
@@ -331,6 +340,15 @@ TEST_F(DefaultScene, BadInputAndAStartInContactGiveTypedFailures) {
   flat.target.extents.z() = 0;
   EXPECT_EQ(planner_->plan((*plans_)[0].scene, flat).failure().reason,
             FailureReason::invalid_input);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Eigen::Vector3d& bad : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero(), Eigen::Vector3d(nan, 0, 0)}) {
+    PlanRequest regrasp = r;
+    regrasp.grasp.closing_across = bad;
+    const PlanOutcome o = planner_->plan((*plans_)[0].scene, regrasp);
+    ASSERT_FALSE(o.ok());
+    EXPECT_EQ(o.failure().reason, FailureReason::invalid_input);
+    EXPECT_NE(o.failure().detail.find("closing direction"), std::string::npos) << o.failure().detail;
+  }
   PlanRequest outside = r;
   outside.current.left[3] = 3.0;  // e1's upper limit is 2.618
   EXPECT_EQ(planner_->plan((*plans_)[0].scene, outside).failure().reason,

@@ -7,7 +7,10 @@
 // from the neutral pose.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -34,14 +37,41 @@ std::vector<Eigen::Vector3d> positions(const SimRobot& robot) {
   return p;
 }
 
-// Plans for `object` from the neutral pose on the default scene, executes the plan and checks
-// what moved. The planner gets the camera the renderer uses.
-void plan_and_execute(const std::string& object) {
+// Runs the plan's commands on the robot, each to its end.
+void execute(SimRobot& robot, const ManipulationPlan& plan) {
+  for (const PlanCommand& c : plan_commands(plan)) {
+    const hardware::CommandResult sent =
+        c.kind == PlanCommand::Kind::gripper ? robot.gripper(c.side, c.grip)
+                                             : robot.send_trajectory(c.trajectory);
+    ASSERT_TRUE(sent.ok()) << plan.object << ": " << c.label << " refused: "
+                           << hardware::to_string(sent.error) << ": " << sent.detail;
+    const double budget = c.trajectory.duration() + 5.0;
+    const hardware::CommandResult done = robot.wait(budget);
+    ASSERT_TRUE(done.ok()) << plan.object << ": " << c.label << " ended "
+                           << hardware::to_string(done.error) << ": " << done.detail;
+  }
+}
+
+// The scene with its objects where the simulated world has them now.
+sim::Scene scene_now(const SimRobot& robot, const sim::Scene& scene) {
+  sim::Scene now = scene;
+  for (std::size_t i = 0; i < now.objects.size(); ++i)
+    now.objects[i].T_world_object = robot.world().object_pose(i);
+  return now;
+}
+
+void seed_once() {
   quiet_ompl_logging();
   // OMPL seeds once per process (before its first draw): repeatable as long as the order of
   // the tests is.
   static const bool seeded = (seed_ompl(20240607), true);
   (void)seeded;
+}
+
+// Plans for `object` from the neutral pose on the default scene, executes the plan and checks
+// what moved. The planner gets the camera the renderer uses.
+void plan_and_execute(const std::string& object) {
+  seed_once();
   const sim::Scene scene = sim::default_scene();
   SimRobot robot(scene);
   // Objects are placed resting on the table; a short settle makes the reference positions the
@@ -50,9 +80,7 @@ void plan_and_execute(const std::string& object) {
   const std::vector<Eigen::Vector3d> before = positions(robot);
   const std::size_t index = *robot.world().find_object(object);
 
-  sim::Scene now = scene;
-  for (std::size_t i = 0; i < now.objects.size(); ++i)
-    now.objects[i].T_world_object = robot.world().object_pose(i);
+  const sim::Scene now = scene_now(robot, scene);
   PlannerOptions options;
   options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
   const ManipulationPlanner planner(robot.model(), options);
@@ -65,17 +93,7 @@ void plan_and_execute(const std::string& object) {
                             << outcome.failure().detail;
   const ManipulationPlan& plan = outcome.plan();
 
-  for (const PlanCommand& c : plan_commands(plan)) {
-    const hardware::CommandResult sent =
-        c.kind == PlanCommand::Kind::gripper ? robot.gripper(c.side, c.grip)
-                                             : robot.send_trajectory(c.trajectory);
-    ASSERT_TRUE(sent.ok()) << object << ": " << c.label << " refused: "
-                           << hardware::to_string(sent.error) << ": " << sent.detail;
-    const double budget = c.trajectory.duration() + 5.0;
-    const hardware::CommandResult done = robot.wait(budget);
-    ASSERT_TRUE(done.ok()) << object << ": " << c.label << " ended "
-                           << hardware::to_string(done.error) << ": " << done.detail;
-  }
+  ASSERT_NO_FATAL_FAILURE(execute(robot, plan));
   robot.advance(kSettleS);
 
   const std::vector<Eigen::Vector3d> after = positions(robot);
@@ -110,6 +128,61 @@ TEST(PlanExecution, EveryObjectsPlanRunsOnTheSimulatedRobot) {
     SCOPED_TRACE(o.name);
     plan_and_execute(o.name);
   }
+}
+
+// A grasp that puts the figure back, then a second grasp across the first: the figure stands
+// where it stood (the place is the lift backwards), the gripper let go of it, and the second
+// grasp's fingers close at least 60 degrees from the first's - what they hid is in view.
+TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
+  seed_once();
+  const sim::Scene scene = sim::default_scene();
+  SimRobot robot(scene);
+  robot.advance(0.2);
+  const std::size_t index = *robot.world().find_object("yellow_figure");
+  const Eigen::Isometry3d stood = robot.world().object_pose(index);
+  PlannerOptions options;
+  options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
+  const ManipulationPlanner planner(robot.model(), options);
+  const auto plan_grasp = [&](const GraspRequest& grasp) {
+    const sim::Scene now = scene_now(robot, scene);
+    PlanRequest request;
+    request.target = estimate_from_object(now.objects[index]);
+    request.current = robot.joint_state().position;
+    request.T_world_camera = sim::camera_pose_in_world(scene, robot.model().head());
+    request.grasp = grasp;
+    return planner.plan(planning_scene_from(now, "yellow_figure"), request);
+  };
+
+  const PlanOutcome first = plan_grasp({.put_back = true});
+  ASSERT_TRUE(first.ok()) << to_string(first.failure().reason) << ": " << first.failure().detail;
+  ASSERT_EQ(first.plan().kind, PlanKind::grasp);
+  ASSERT_EQ(first.plan().segments.back().kind, SegmentKind::retreat);
+  ASSERT_NO_FATAL_FAILURE(execute(robot, first.plan()));
+  robot.advance(kSettleS);
+  const Eigen::Isometry3d placed = robot.world().object_pose(index);
+  const double moved = (placed.translation() - stood.translation()).norm();
+  const double tilt = std::acos(std::clamp(placed.linear().col(2).dot(stood.linear().col(2)), -1.0, 1.0));
+  std::printf("[ measure  ] put back %.1f mm from where it stood, tilted %.2f deg, in %.1f s\n", moved * 1e3,
+              tilt * 180 / std::numbers::pi, first.plan().duration());
+  EXPECT_LT(moved, 0.01);
+  EXPECT_LT(tilt, 5 * std::numbers::pi / 180) << "it stands upright";
+  const std::size_t arm = static_cast<std::size_t>(first.plan().arm);
+  const double open = robot.joint_state().position.gripper[arm];
+  EXPECT_GT(open, finger_position_for_width(robot.model(), first.plan().arm, first.plan().grasp->width))
+      << "the fingers let go";
+
+  const Eigen::Isometry3d T_world_base = planning_scene_from(scene).T_world_base;
+  const Eigen::Vector3d closed_along = T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
+  const PlanOutcome second = plan_grasp({.closing_across = closed_along});
+  ASSERT_TRUE(second.ok()) << to_string(second.failure().reason) << ": " << second.failure().detail;
+  const Eigen::Vector3d closes_along = T_world_base.linear() * second.plan().grasp->grasp.linear().col(1);
+  const double across = std::acos(std::abs(closes_along.dot(closed_along))) * 180 / std::numbers::pi;
+  std::printf("[ measure  ] the second grasp closes %.0f deg from the first (%s)\n", across,
+              second.plan().grasp->label.c_str());
+  EXPECT_GE(across, 60 - 1e-6);
+  ASSERT_NO_FATAL_FAILURE(execute(robot, second.plan()));
+  EXPECT_GT(robot.world().object_pose(index).translation().z() - placed.translation().z(), 0.05)
+      << "the second grasp holds it up";
 }
 
 // The planner and the safety layer read one workspace, and a state the planner accepts is
