@@ -68,6 +68,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--resolution", o->resolution, "Voxels per side of the scene's TSDF")->capture_default_str();
   cmd->add_flag("--grasp", o->grasp,
                 "After the pokes, grasp the narrowest verified object and turn it in front of the camera (experimental)");
+  cmd->add_flag("!--no-regrasp", o->regrasp,
+                "With --grasp: hold the object once, not put it back and grasp it again across the first grip");
   cmd->add_option("--dataset", all->dataset, "A recorded sequence (frame folder, TUM folder or .bag): no robot");
   cmd->add_option("--bag", all->bag, "A recorded rosbag (colour, registered depth, CameraInfo): no robot");
   cmd->add_option("--format", all->format, "With --dataset: auto, frames, tum or bag")

@@ -51,7 +51,9 @@ void CommandQueue::expand_plan(int frame, const Step& s) {
   request.T_world_camera = head_camera_pose(workspace_, robot_.model().head(), request.current.head_pan);
   request.allow_grasp = s.plan.allow_grasp || s.plan.grasp_only;
   request.target = what.target;
+  request.grasp = s.plan.grasp;
   last_plan_failure_.reset();
+  last_execution_failure_.reset();
   dropped_.reset();
   const auto t0 = std::chrono::steady_clock::now();
   const planning::PlanOutcome outcome = planner_.plan(what.scene, request);
@@ -107,6 +109,7 @@ void CommandQueue::drive(int frame) {
     if (!r.ok()) {
       record(frame, s.label, fmt::format("refused: {}: {}", hardware::to_string(r.error), r.detail));
       std::fprintf(stdout, "%s refused: %s: %s\n", s.label.c_str(), hardware::to_string(r.error), r.detail.c_str());
+      last_execution_failure_ = fmt::format("{} refused: {}: {}", s.label, hardware::to_string(r.error), r.detail);
       fail_group(s.group);
       continue;
     }
@@ -154,6 +157,7 @@ std::optional<hardware::CommandResult> CommandQueue::check_finished(int frame) {
     const std::string why = fmt::format("{}: {}", hardware::to_string(st.result.error), st.result.detail);
     record(frame, running_label_, "failed: " + why);
     std::fprintf(stdout, "%s failed: %s\n", running_label_.c_str(), why.c_str());
+    last_execution_failure_ = fmt::format("{} failed: {}", running_label_, why);
   }
   if (!st.result.ok() || release_pending_) fail_group(running_group_);
   if (release_pending_) {

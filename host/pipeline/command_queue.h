@@ -37,6 +37,7 @@ class CommandQueue {
   struct PlanRequestOptions {
     bool allow_grasp = false;  // a grasp when one fits, else a poke ...
     bool grasp_only = false;   // ... or a failure
+    planning::GraspRequest grasp;
     // A failed plan: recorded (last_plan_failure) and the queue goes on; false: it throws.
     bool failure_is_result = true;
   };
@@ -57,6 +58,9 @@ class CommandQueue {
   bool idle() { return queue_.empty() && !robot_.poll().running(); }
   // Why the latest plan failed; empty after one that succeeded.
   const std::optional<std::string>& last_plan_failure() const { return last_plan_failure_; }
+  // How the latest plan's execution ended early: a command the robot refused or that failed
+  // (e.g. an arm that fell behind its trajectory); empty while it runs and after it succeeded.
+  const std::optional<std::string>& last_execution_failure() const { return last_execution_failure_; }
   // How the latest grasp lost its object (the fingers closed on nothing, or it slipped out);
   // empty while it holds, and after a plan that was not a grasp.
   const std::optional<std::string>& dropped() const { return dropped_; }
@@ -100,6 +104,7 @@ class CommandQueue {
   std::deque<Step> queue_;
   std::optional<std::string> last_plan_failure_;
   std::optional<std::string> dropped_;
+  std::optional<std::string> last_execution_failure_;
   std::string running_label_;
   int running_group_ = -1;
   Step::Kind running_kind_ = Step::Kind::head;

@@ -19,7 +19,10 @@ std::optional<Pose> GraspFollower::predict(std::optional<robot::Side> holding, c
 }
 
 void GraspFollower::update(const Pose& world_from_object) {
-  if (hand_from_object_) hand_from_object_ = world_from_hand_.inverse() * world_from_object;
+  if (!hand_from_object_) return;
+  hand_from_object_ = world_from_hand_.inverse() * world_from_object;
+  // The endpoint's y axis is the fingers' closing axis (planning::gripper_orientation).
+  closing_in_object_ = hand_from_object_->linear().transpose() * Eigen::Vector3d::UnitY();
 }
 
 }  // namespace slamm

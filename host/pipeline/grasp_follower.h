@@ -26,11 +26,15 @@ class GraspFollower {
                               const robot::RobotState& joints, const Pose& world_from_object);
   // After the frame was learned from: where the model put the object anchors it in the hand.
   void update(const Pose& world_from_object);
+  // The direction the fingers closed along, in the object's frame, as the last carry held it
+  // (after the hand let go too): a regrasp closes across it (planning::GraspRequest).
+  const std::optional<Eigen::Vector3d>& closing_in_object() const noexcept { return closing_in_object_; }
 
  private:
   const robot::RobotModel& model_;
   Pose world_from_hand_ = Pose::Identity();
   std::optional<Pose> hand_from_object_;
+  std::optional<Eigen::Vector3d> closing_in_object_;
 };
 
 }  // namespace slamm

@@ -130,9 +130,9 @@ const sim::Scene& RosSession::scene() const { return impl_->scene; }
 bool RosSession::step(const std::function<void(const SimRecord&)>& sink) { return impl_->step(sink); }
 
 void RosSession::manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                            Manipulation kind) {
-  const bool grasp = kind == Manipulation::grasp;
-  impl_->commands.plan_perceived(target, std::move(obstacles), {.allow_grasp = grasp, .grasp_only = grasp});
+                            Manipulation kind, const planning::GraspRequest& grasp) {
+  const bool grasping = kind == Manipulation::grasp;
+  impl_->commands.plan_perceived(target, std::move(obstacles), {.allow_grasp = grasping, .grasp_only = grasping, .grasp = grasp});
 }
 
 void RosSession::look(double head_pan) { impl_->commands.head(head_pan); }
@@ -140,6 +140,9 @@ void RosSession::look(double head_pan) { impl_->commands.head(head_pan); }
 bool RosSession::idle() const { return impl_->index >= impl_->options.explore_frames && impl_->commands.idle(); }
 
 const std::optional<std::string>& RosSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
+const std::optional<std::string>& RosSession::last_execution_failure() const {
+  return impl_->commands.last_execution_failure();
+}
 const std::optional<std::string>& RosSession::dropped() const { return impl_->commands.dropped(); }
 std::optional<robot::Side> RosSession::holding() const { return impl_->commands.holding(); }
 

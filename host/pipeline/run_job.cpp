@@ -301,12 +301,14 @@ void run_loop(const RunOptions& o) {
     std::vector<sim::Pose> truth_poses;  // the objects' true poses at the last frame (evaluation)
     cv::Mat3b last_live;                 // the live image once the robot was idle
     int frames = 0;
+    std::optional<Eigen::Vector3d> closing_in_object;  // a grasp's: GraspFollower::closing_in_object
   };
   const auto watch_manipulation = [&](std::size_t i, objects::ObjectLearner* learner, bool verify,
                                       int max_frames) {
     Watched w;
     FreshMotion fresh_motion;
     GraspFollower follower(session.robot_model());
+    bool was_carried = false;  // the hand carried the object on the last frame
     int idle_frames = 0;
     double best_share = -1;
     while (idle_frames < o.settle_frames && w.frames < max_frames) {
@@ -328,6 +330,11 @@ void run_loop(const RunOptions& o) {
           // Carried by a hand, the object is where the hand took it.
           const std::optional<Pose> carried =
               follower.predict(session.holding(), pose, *r.joints, learner->model().world_from_object());
+          // Put back, it stands where the hand set it down (the arm's kinematics). Tracked by E
+          // while the fingers opened and the arm left, the figure's model ended 6.5 mm from its
+          // true pose and its box 1.6 cm off (standing: 1.8 mm, 3 mm).
+          if (was_carried && !carried) learner->come_to_rest();
+          was_carried = carried.has_value();
           learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh, carried ? &*carried : nullptr);
           follower.update(learner->model().world_from_object());
           learn_ms.push_back(ms_since(l0));
@@ -350,6 +357,7 @@ void run_loop(const RunOptions& o) {
       ++w.frames;
       idle_frames = session.idle() ? idle_frames + 1 : 0;
     }
+    w.closing_in_object = follower.closing_in_object();
     if (verify) {
       stop_if_interrupted(fmt::format("while healing the scene model after {}", estimates[i].name));
       session.step([&](const SimRecord& r) {
@@ -399,7 +407,7 @@ void run_loop(const RunOptions& o) {
                                          {"index", i + 1}, {"of", candidates.size()}}.dump());
     Watched w;
     try {
-      session.manipulate(estimates[i], others_than(i), RunSession::Manipulation::poke);
+      session.manipulate(estimates[i], others_than(i), RunSession::Manipulation::poke, {});
       w = watch_manipulation(i, learner.get(), true, o.max_manipulation_frames);
     } catch (const SessionLost& e) {
       lost = e.what();
@@ -434,13 +442,20 @@ void run_loop(const RunOptions& o) {
 
   // Grasp (paper section III-B): the first verified object, narrowest first, that the gripper
   // can take is lifted and turned in front of the head camera, and its model goes on learning
-  // from every side. Last, because the arm then holds it up in front of the camera.
+  // from every side. With `regrasp` it is put back where it was taken and grasped again with
+  // the fingers across the first grasp's, which hid where they held it. Last, because the arm
+  // then holds it up in front of the camera.
   std::sort(kept.begin(), kept.end(), [&](const LearnedObject& a, const LearnedObject& b) {
     return boxes[a.candidate].extents.head<2>().minCoeff() < boxes[b.candidate].extents.head<2>().minCoeff();
   });
   if (lost) kept.clear();
-  for (LearnedObject& l : kept) {
+  // One grasp of the kept object l and its watch. `box_in_object`: the box to plan on, in the
+  // object's frame (nullopt: the model's own, below); set to the one planned on.
+  enum class Held { held, unplanned, failed, dropped };
+  const auto grasp = [&](LearnedObject& l, const planning::GraspRequest& request, const char* which, Watched& w,
+                         std::optional<planning::ObjectEstimate>& box_in_object) {
     const std::size_t i = l.candidate;
+    const Pose world_from_object = l.learner->model().world_from_object();
     // Planned on what the model learned, where it was last tracked: its poke moved the object,
     // and the model saw more of it than discovery, whose box centres on the visible face (the
     // default scene's figure: 1.4 cm short, 4.2 cm wide for 4.9). The last tracked pose even
@@ -449,36 +464,79 @@ void run_loop(const RunOptions& o) {
     // more than discovery: then discovery's estimate.
     planning::ObjectEstimate now = estimates[i];
     std::string on = "discovery's box (its model never tracked it)";
-    if (l.learner->frames_tracked() > 0) {
+    if (box_in_object) {
+      now = *box_in_object;
+      now.T_world_object = world_from_object * box_in_object->T_world_object;
+      on = "the first grasp's box, where the object was put back";
+    } else if (l.learner->frames_tracked() > 0) {
       if (const Mesh mesh = l.learner->model().mesh(); !mesh.empty()) {
-        now = model_estimate(model_box(l.learner->model(), mesh), estimates[i].name);
-        on = "its model's box";
+        const ModelBox box = model_box(l.learner->model(), mesh);
+        now = model_estimate(box, estimates[i].name);
+        on = box.round ? "its model's box (round)" : "its model's box";
       }
     }
-    progress.note(fmt::format("grasp {}: planned on {}: centre ({:.3f}, {:.3f}, {:.3f}), extents {:.3f} x {:.3f} x {:.3f} m",
-                              estimates[i].name, on, now.T_world_object.translation().x(),
+    box_in_object = now;
+    box_in_object->T_world_object = world_from_object.inverse() * now.T_world_object;
+    progress.note(fmt::format("{} {}: planned on {}: centre ({:.3f}, {:.3f}, {:.3f}), extents {:.3f} x {:.3f} x {:.3f} m",
+                              which, estimates[i].name, on, now.T_world_object.translation().x(),
                               now.T_world_object.translation().y(), now.T_world_object.translation().z(), now.extents.x(),
                               now.extents.y(), now.extents.z()));
-    l.learner->come_to_rest();  // the poke's motion is over: the figure stands until the fingers move it
-    session.manipulate(now, others_than(i), RunSession::Manipulation::grasp);
-    const Watched w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
+    l.learner->come_to_rest();  // the last motion is over: the object stands until the fingers move it
+    session.manipulate(now, others_than(i), RunSession::Manipulation::grasp, request);
+    w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {
-      progress.note(fmt::format("grasp {}: {}", estimates[i].name, *session.last_plan_failure()));
-      continue;
+      progress.note(fmt::format("{} {}: {}", which, estimates[i].name, *session.last_plan_failure()));
+      return Held::unplanned;
     }
-    // A dropped object is handled, not fatal: the arm stopped and let go, the model the poke
-    // taught stays as written, and no other grasp follows (where the object fell, among what
-    // the other grasps were planned around, is not known).
+    // A dropped object is handled, not fatal: the arm stopped and let go, the model learned
+    // until then stays, and no other grasp follows (where the object fell, among what the
+    // other grasps were planned around, is not known).
     if (session.dropped()) {
-      progress.note(fmt::format("grasp {}: dropped: {}; its model stays the poke's", estimates[i].name, *session.dropped()));
-      learned[l.report]["grasp"] = {{"result", "dropped"}, {"detail", *session.dropped()}, {"frames", w.frames}};
+      progress.note(fmt::format("{} {}: dropped: {}; its model stays as it was", which, estimates[i].name, *session.dropped()));
+      return Held::dropped;
+    }
+    if (session.last_execution_failure()) {
+      progress.note(fmt::format("{} {}: {}", which, estimates[i].name, *session.last_execution_failure()));
+      return Held::failed;
+    }
+    progress.note(fmt::format("{} {}: turned in front of the camera for {} frames{}", which, estimates[i].name, w.frames,
+                              request.put_back ? " and put back" : ""));
+    return Held::held;
+  };
+  const auto outcome_json = [&](Held h, const Watched& w) {
+    nlohmann::json j = {{"result", h == Held::held        ? "held"
+                                   : h == Held::unplanned ? "unplanned"
+                                   : h == Held::failed    ? "failed"
+                                                          : "dropped"},
+                        {"frames", w.frames}};
+    if (h == Held::unplanned) j["detail"] = *session.last_plan_failure();
+    if (h == Held::failed) j["detail"] = *session.last_execution_failure();
+    if (h == Held::dropped) j["detail"] = *session.dropped();
+    return j;
+  };
+  for (LearnedObject& l : kept) {
+    const std::size_t i = l.candidate;
+    Watched w;
+    std::optional<planning::ObjectEstimate> box;
+    const Held first = grasp(l, {.put_back = o.regrasp}, "grasp", w, box);
+    if (first == Held::unplanned) continue;
+    if (first == Held::dropped) {  // the model the poke taught stays as it was written
+      learned[l.report]["grasp"] = outcome_json(first, w);
       break;
     }
-    progress.note(fmt::format("grasp {}: turned in front of the camera for {} frames", estimates[i].name, w.frames));
-    const nlohmann::json& before = learned[l.report];
+    nlohmann::json result = outcome_json(first, w);
+    if (first == Held::held && o.regrasp && w.closing_in_object) {
+      // Across the first grasp's fingers, where the model now has the object. On the box the
+      // first grasp took it by: it stands where the hand put it back, and the model's own box
+      // has grown from the carried views (the default scene's figure 48 -> 51 mm wide, which
+      // left the open fingers 1 mm less room each side).
+      const Eigen::Vector3d closing = l.learner->model().world_from_object().linear() * *w.closing_in_object;
+      result["regrasp"] = outcome_json(grasp(l, {.closing_across = closing}, "regrasp", w, box), w);
+    }
+    const nlohmann::json before = learned[l.report];
     learned[l.report] = learn_report(o.out, before["id"].get<int>(), candidates[i], before["name_gt"], l.learner.get(),
                                      "", w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "grasp");
-    learned[l.report]["grasp"] = {{"result", "held"}, {"frames", w.frames}};
+    learned[l.report]["grasp"] = result;
     break;
   }
 

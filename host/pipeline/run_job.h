@@ -48,6 +48,9 @@ struct RunOptions {
   // of the camera. Off by default: the learner loses the object when it is lifted and the hand
   // hides it through the view (see the closing note of session 7).
   bool grasp = false;
+  // With grasp: put the object back after its views and grasp it again, the fingers across the
+  // first grasp's (those hid the sides they held).
+  bool regrasp = true;
   // The robot and camera over ROS (host/pipeline/ros_session.h) instead of the simulator
   // in-process; `scene` then only places the robot and the table (its objects are not read).
   bool ros = false;

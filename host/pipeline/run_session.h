@@ -15,6 +15,7 @@
 #include "host/core/pose.h"
 #include "host/sim/scene_renderer.h"
 #include "robot/kinematics/robot_model.h"
+#include "robot/planning/manipulation_planner.h"
 #include "robot/planning/planning_scene.h"
 #include "robot/sim/scene.h"
 
@@ -60,14 +61,18 @@ class RunSession {
     poke,
     grasp,  // grasp, lift and turn the object in front of the head camera; no grasp fits: a failure
   };
+  // `grasp`: what a grasp does besides (put the object back, close across an earlier grasp).
   virtual void manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                          Manipulation kind) = 0;
+                          Manipulation kind, const planning::GraspRequest& grasp) = 0;
   // Queues turning the head to a pan angle (radians).
   virtual void look(double head_pan) = 0;
   // Nothing queued, running or exploring.
   virtual bool idle() const = 0;
   // Why the latest plan failed; empty after one that succeeded.
   virtual const std::optional<std::string>& last_plan_failure() const = 0;
+  // How the latest manipulation's execution ended early (a command refused, or failed on the
+  // robot: an arm that fell behind its trajectory); empty while it runs and after it succeeded.
+  virtual const std::optional<std::string>& last_execution_failure() const = 0;
   // How the latest grasp lost its object - the fingers closed on nothing, or it slipped out
   // while carried; the arm then stopped and released. Empty while it holds, and after a poke.
   virtual const std::optional<std::string>& dropped() const = 0;

@@ -251,9 +251,9 @@ const Intrinsics& SimSession::intrinsics() const { return impl_->renderer.intrin
 const robot::RobotModel& SimSession::robot_model() const { return impl_->robot.model(); }
 
 void SimSession::manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                            Manipulation kind) {
-  const bool grasp = kind == Manipulation::grasp;
-  impl_->commands.plan_perceived(target, std::move(obstacles), {.allow_grasp = grasp, .grasp_only = grasp});
+                            Manipulation kind, const planning::GraspRequest& grasp) {
+  const bool grasping = kind == Manipulation::grasp;
+  impl_->commands.plan_perceived(target, std::move(obstacles), {.allow_grasp = grasping, .grasp_only = grasping, .grasp = grasp});
   impl_->settle = 0;
 }
 
@@ -265,6 +265,9 @@ void SimSession::look(double head_pan) {
 bool SimSession::idle() const { return impl_->idle(); }
 
 const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
+const std::optional<std::string>& SimSession::last_execution_failure() const {
+  return impl_->commands.last_execution_failure();
+}
 const std::optional<std::string>& SimSession::dropped() const { return impl_->commands.dropped(); }
 std::optional<robot::Side> SimSession::holding() const { return impl_->commands.holding(); }
 std::string SimSession::frame_source_note() const {

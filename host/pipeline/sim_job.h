@@ -87,10 +87,11 @@ class SimSession final : public RunSession {
   // RunSession: the manipulations are planned among the table and the given obstacles, not the
   // world's truth.
   void manipulate(const planning::ObjectEstimate& target, std::vector<planning::ObjectEstimate> obstacles,
-                  Manipulation kind) override;
+                  Manipulation kind, const planning::GraspRequest& grasp) override;
   void look(double head_pan) override;
   bool idle() const override;
   const std::optional<std::string>& last_plan_failure() const override;
+  const std::optional<std::string>& last_execution_failure() const override;
   const std::optional<std::string>& dropped() const override;
   std::optional<robot::Side> holding() const override;
   std::string frame_source_note() const override;

@@ -160,7 +160,10 @@ PlanOutcome ManipulationPlanner::plan(const PlanningScene& scene,
           const auto gripper = gripper_geometry(robot_, side);
           for (const GraspCandidate& g :
                generate_grasps(box, gripper, table_z, shoulder(arm), options_.grasp)) {
-            if (!across(g, request.grasp, T_base_world)) continue;
+            if (!across(g, request.grasp, T_base_world)) {
+              ++tally.not_across;
+              continue;
+            }
             if ((plan = plan_grasp(ctx, g, request.grasp.put_back))) break;
           }
         } else {

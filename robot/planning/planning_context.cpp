@@ -28,6 +28,8 @@ std::string Tally::summary() const {
                   " without IK, " + std::to_string(in_collision) + " in collision, " +
                   std::to_string(timeouts) + " planner timeouts, " + std::to_string(errors) +
                   " planner errors";
+  if (not_across > 0)
+    s += "; " + std::to_string(not_across) + " grasps skipped: they close too near the earlier grasp's direction";
   if (!last_contact.empty()) s += "; last contact: " + last_contact;
   if (!last_error.empty()) s += "; last planner message: " + last_error;
   return s;

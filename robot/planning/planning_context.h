@@ -16,6 +16,7 @@ namespace slamm::planning {
 struct Tally {
   bool reachable = false;  // some arm could reach the object at all
   int candidates = 0, no_ik = 0, in_collision = 0, timeouts = 0, errors = 0;
+  int not_across = 0;  // grasps skipped: they close too near an earlier grasp (GraspRequest)
   std::string last_contact, last_error;
   FailureReason reason() const;
   std::string summary() const;

@@ -22,9 +22,12 @@ struct RunExpectation {
   int within_3mm = 0;                            // models with a mean shape error <= 3 mm
   double worst_mm = 10;                          // no model beyond this
   // With --grasp: the object that was grasped, held to the end and turned before the camera,
-  // and the least share of its four sides that its model covers (surface_coverage).
+  // and the least share of its four sides and of its whole surface (the bottom aside) that its
+  // model covers (surface_coverage); with `regrasped`, put back and grasped again, held too.
   std::string grasped;
   double grasped_least_side = 0;
+  double grasped_coverage = 0;
+  bool regrasped = false;
 };
 
 inline void expect_valid_glb(const std::filesystem::path& glb) {
@@ -67,6 +70,10 @@ inline void expect_run(const std::filesystem::path& out, const RunExpectation& e
       EXPECT_EQ(o["action"], "grasp") << o.dump(1);
       EXPECT_EQ(o["grasp"]["result"], "held") << o.dump(1);
       EXPECT_GE(o["surface_coverage"]["least_side"].get<double>(), expected.grasped_least_side) << o.dump(1);
+      EXPECT_GE(o["surface_coverage"]["all"].get<double>(), expected.grasped_coverage) << o.dump(1);
+      if (expected.regrasped) {
+        EXPECT_EQ(o["grasp"]["regrasp"]["result"], "held") << o.dump(1);
+      }
       EXPECT_LE(e, 3.0) << o.dump(1);
     }
     EXPECT_LT(e, expected.worst_mm) << name;

@@ -20,6 +20,7 @@ namespace {
 
 struct GraspRun {
   std::optional<std::string> dropped;
+  std::optional<std::string> execution_failure;
   std::vector<nlohmann::json> log;
   double lifted_m = 0;    // how far the figure rose above where it stood, at most
   double final_m = 0;     // and at the end
@@ -57,6 +58,7 @@ GraspRun grasp_figure(const sim::Scene& scene) {
   robot.advance(0.5);
   run.plan_failed = queue.last_plan_failure().has_value();
   run.dropped = queue.dropped();
+  run.execution_failure = queue.last_execution_failure();
   run.log = queue.log();
   run.final_m = robot.world().object_pose(figure).translation().z() - z0;
   const hardware::JointState js = robot.joint_state();
@@ -105,6 +107,7 @@ TEST(GraspDrop, TheFigureIsHeldToTheEndOfItsViewsWithNothingReported) {
   const GraspRun run = grasp_figure(sim::default_scene());
   ASSERT_FALSE(run.plan_failed);
   EXPECT_FALSE(run.dropped.has_value()) << *run.dropped;
+  EXPECT_FALSE(run.execution_failure.has_value()) << *run.execution_failure;
   EXPECT_GT(run.lifted_m, 0.10);
   EXPECT_GT(run.final_m, 0.10) << "still held up in front of the camera";
   for (const auto& e : run.log) {

@@ -1,7 +1,8 @@
 // GraspFollower on Baxter's kinematics with fresh random joints: the first frame of a carry
 // anchors the object in the hand; as the arm moves the prediction keeps the object where it is
 // in the hand, whatever the head's pan (the hand is placed through the camera's pose); when no
-// arm holds it, there is no prediction and the next carry anchors afresh.
+// arm holds it, there is no prediction and the next carry anchors afresh; the direction the
+// fingers closed along stays known in the object's frame.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -56,8 +57,16 @@ TEST(GraspFollower, TheObjectStaysWhereItIsInTheHandWhateverTheArmAndTheHeadDo) 
   EXPECT_TRUE((hand().inverse() * *follower.predict(robot::Side::right, camera(), joints, Pose::Identity()))
                   .isApprox(moved_in_hand, 1e-9));
 
-  // Let go: no prediction, and the next carry anchors where the object is then.
+  // The fingers' closing axis (the hand's y) in the object's frame, as the hand last held it.
+  const Eigen::Vector3d closing = moved_in_hand.linear().transpose() * Eigen::Vector3d::UnitY();
+  ASSERT_TRUE(follower.closing_in_object().has_value());
+  EXPECT_TRUE(follower.closing_in_object()->isApprox(closing, 1e-9));
+
+  // Let go: no prediction, and the next carry anchors where the object is then; the closing
+  // axis stays known (a regrasp closes across it).
   EXPECT_FALSE(follower.predict(std::nullopt, camera(), joints, object).has_value());
+  ASSERT_TRUE(follower.closing_in_object().has_value());
+  EXPECT_TRUE(follower.closing_in_object()->isApprox(closing, 1e-9));
   const Pose elsewhere = Eigen::Translation3d(0.3, 0, 0) * object;
   EXPECT_TRUE(follower.predict(robot::Side::right, camera(), joints, elsewhere)->isApprox(elsewhere, 1e-9));
 }
