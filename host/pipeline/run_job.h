@@ -25,7 +25,7 @@
 //                           (live frame, motion regions, Gamma's contours, its footprint); per
 //                           object its last tracking mask and its model's Phong-shaded ray cast
 // With `ros` the same loop runs on a Baxter and a camera on the ROS graph (ros_session.h).
-// Not yet: the level set (G, L, H) as the objects' tracking mask, grasps, the pipelined scheduler.
+// Not yet: the level set (G, L, H) as the objects' tracking mask, two frames in flight.
 #pragma once
 
 #include <filesystem>
