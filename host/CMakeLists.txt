@@ -45,6 +45,7 @@ add_library(slamm_host STATIC
   pipeline/grasp_follower.cpp
   pipeline/motion_watch.cpp
   pipeline/object_export.cpp
+  pipeline/object_report.cpp
   pipeline/run_figures.cpp
   pipeline/recorded_run.cpp
   pipeline/run_discovery.cpp
