@@ -1,6 +1,7 @@
 // One grasp candidate made into an untimed plan: transit -> approach -> close -> lift ->
-// carry -> view, and to put the object back: carry -> place -> open -> retreat (the lift and the
-// approach backwards, so the object goes down where it stood). The cheap checks (IK, straight lines) come before the transit's RRT-Connect.
+// carry -> view, and to put the object back: carry -> place -> open -> retreat (the lift and
+// the approach backwards, so the object goes down where it stood). The cheap checks (IK,
+// straight lines) come before the transit's RRT-Connect.
 #include <algorithm>
 
 #include "robot/kinematics/forward_kinematics.h"

@@ -38,7 +38,7 @@ enum class SegmentKind {
   approach,       // Cartesian line pre-grasp -> grasp, gripper open
   close_gripper,  // the arm holds still while the fingers close on the object
   lift,           // Cartesian line up, object held
-  carry,          // joint-space motion to the view start, object held
+  carry,          // joint-space motion to the view start (or back above the table), object held
   view,           // turning the object in front of the head camera
   poke,           // Cartesian line through the object, fingers closed
   retreat,        // Cartesian line up after the poke, or back to the pre-grasp after a release

@@ -1,8 +1,8 @@
 // A timed plan as the commands a RobotInterface (robot/hardware) takes, in order: the gripper
 // set for the plan's start (closed for a poke, open for a grasp), then one joint trajectory
 // per run of arm motion, split where the gripper closes on the object and where it lets go of
-// it (a grasp that puts its object back). `slamm sim` and the
-// tests that execute plans use this one conversion, so a test executes what the program does.
+// it (a grasp that puts its object back). `slamm sim` and the tests that execute plans use
+// this one conversion, so a test executes what the program does.
 #pragma once
 
 #include <string>

@@ -143,7 +143,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   PlannerOptions options;
   options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
   const ManipulationPlanner planner(robot.model(), options);
-  const auto plan_grasp = [&](const GraspRequest& grasp) {
+  const auto plan_figure_grasp = [&](const GraspRequest& grasp) {
     const sim::Scene now = scene_now(robot, scene);
     PlanRequest request;
     request.target = estimate_from_object(now.objects[index]);
@@ -153,7 +153,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
     return planner.plan(planning_scene_from(now, "yellow_figure"), request);
   };
 
-  const PlanOutcome first = plan_grasp({.put_back = true});
+  const PlanOutcome first = plan_figure_grasp({.put_back = true});
   ASSERT_TRUE(first.ok()) << to_string(first.failure().reason) << ": " << first.failure().detail;
   ASSERT_EQ(first.plan().kind, PlanKind::grasp);
   ASSERT_EQ(first.plan().segments.back().kind, SegmentKind::retreat);
@@ -173,7 +173,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
 
   const Eigen::Isometry3d T_world_base = planning_scene_from(scene).T_world_base;
   const Eigen::Vector3d closed_along = T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
-  const PlanOutcome second = plan_grasp({.closing_across = closed_along});
+  const PlanOutcome second = plan_figure_grasp({.closing_across = closed_along});
   ASSERT_TRUE(second.ok()) << to_string(second.failure().reason) << ": " << second.failure().detail;
   const Eigen::Vector3d closes_along = T_world_base.linear() * second.plan().grasp->grasp.linear().col(1);
   const double across = std::acos(std::abs(closes_along.dot(closed_along))) * 180 / std::numbers::pi;
