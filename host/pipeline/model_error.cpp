@@ -96,8 +96,9 @@ SurfaceCoverage surface_coverage(const Mesh& mesh, const Pose& sim_from_mesh, co
   lo.array() -= 2 * spacing, hi.array() += 2 * spacing;
   const VertexCells vertices(mesh, sim_from_mesh, radius);
   const auto sdf = [&](const Eigen::Vector3d& p) { return sim::signed_distance(object, T_world_object, p); };
-  // Samples and covered samples: the four sides, then the top.
-  std::array<double, 5> n{}, covered{};
+  // Samples and covered samples: the four sides, the top, the bottom.
+  constexpr std::size_t kTop = 4, kBottom = 5;
+  std::array<double, 6> n{}, covered{};
   const Eigen::Vector3i steps = ((hi - lo) / spacing).array().ceil().cast<int>();
   for (int k = 0; k <= steps.z(); ++k) {
     for (int j = 0; j <= steps.y(); ++j) {
@@ -111,9 +112,8 @@ SurfaceCoverage surface_coverage(const Mesh& mesh, const Pose& sim_from_mesh, co
         if (g.norm() == 0) continue;
         const Eigen::Vector3d normal = g.normalized();
         const double sin45 = std::sqrt(0.5);
-        if (normal.z() < -sin45) continue;  // the bottom
-        std::size_t side = 4;
-        if (normal.z() <= sin45) {
+        std::size_t side = normal.z() < -sin45 ? kBottom : kTop;
+        if (std::abs(normal.z()) <= sin45) {
           const double azimuth = std::atan2(normal.y(), normal.x());  // -pi..pi, east at 0
           side = static_cast<std::size_t>(std::lround(azimuth / (std::numbers::pi / 2)) + 4) % 4;
         }
@@ -124,10 +124,11 @@ SurfaceCoverage surface_coverage(const Mesh& mesh, const Pose& sim_from_mesh, co
   }
   SurfaceCoverage c;
   double all = 0, all_covered = 0;
-  for (std::size_t s = 0; s < 5; ++s) {
-    all += n[s], all_covered += covered[s];
-    (s < 4 ? c.sides[s] : c.top) = n[s] > 0 ? covered[s] / n[s] : 1;  // nothing there to cover
-  }
+  const auto share = [&](std::size_t s) { return n[s] > 0 ? covered[s] / n[s] : 1; };  // nothing there to cover
+  for (std::size_t s = 0; s < kBottom; ++s) all += n[s], all_covered += covered[s];
+  for (std::size_t s = 0; s < 4; ++s) c.sides[s] = share(s);
+  c.top = share(kTop);
+  c.bottom = share(kBottom);
   c.all = all > 0 ? all_covered / all : 0;
   return c;
 }

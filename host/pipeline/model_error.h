@@ -29,12 +29,14 @@ std::optional<SurfaceError> surface_error(const Mesh& mesh, const Pose& sim_from
 // The share of the object's true surface that has a mesh vertex within `radius`: the surface
 // sampled on a grid of `spacing`, each sample judged by where its outward normal points in the
 // simulator's world at T_world_object - four sides by the normal's azimuth (east: +x, north:
-// +y, west, south), the top (normal within 45 degrees of up) - and the bottom (within 45
-// degrees of down) left out, as nothing sees an object's underside while it stands on a table.
+// +y, west, south), the top (normal within 45 degrees of up) and the bottom (within 45
+// degrees of down). `all` leaves the bottom out, as nothing sees an object's underside while it
+// stands on a table; only a grasped object held up to the camera can show it.
 struct SurfaceCoverage {
   double all = 0;                   // of all samples but the bottom's
   std::array<double, 4> sides{};    // east, north, west, south
   double top = 0;
+  double bottom = 0;
   double least_side() const { return *std::min_element(sides.begin(), sides.end()); }
 };
 

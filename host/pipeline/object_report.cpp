@@ -44,6 +44,31 @@ std::string truth_of(const discovery::Candidate& c, const discovery::LabelVideo&
   return best >= robot_mask_id(0) ? "robot" : "background";
 }
 
+nlohmann::json truth_measures(const Mesh& mesh, const Pose& world_from_object, const std::string& name_gt,
+                              const sim::Scene& scene, const std::vector<sim::Pose>& truth, const Pose& sim_from_slam) {
+  nlohmann::json j = nlohmann::json::object();
+  // Two measures against the truth. The shape: the model in its own frame, which is the world
+  // when the exploration saw the object at its initial pose. The tracking: the model at its
+  // last T_wi against the object where it then truly was (large when the object was lost).
+  for (std::size_t o = 0; o < scene.objects.size() && o < truth.size(); ++o) {
+    if (scene.objects[o].name != name_gt) continue;
+    if (const auto e = surface_error(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object)) {
+      j["surface_error_mm"] = e->mean_mm;
+      j["surface_error_p90_mm"] = e->p90_mm;
+      const SurfaceCoverage c = surface_coverage(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object);
+      j["surface_coverage"] = {{"all", c.all},
+                               {"least_side", c.least_side()},
+                               {"sides_east_north_west_south", c.sides},
+                               {"top", c.top},
+                               {"bottom", c.bottom}};
+    }
+    if (const auto e = surface_error(mesh, sim_from_slam * world_from_object, scene.objects[o], truth[o])) {
+      j["tracked_surface_error_mm"] = e->mean_mm;
+    }
+  }
+  return j;
+}
+
 nlohmann::json learn_report(const std::filesystem::path& out, int id, const discovery::Candidate& candidate,
                             const std::string& name_gt, const objects::ObjectLearner* learner,
                             const std::string& failure, const cv::Mat3b& live, const sim::Scene& scene,
@@ -77,24 +102,7 @@ nlohmann::json learn_report(const std::filesystem::path& out, int id, const disc
   const EdgeCount edges = count_edges(mesh);
   j["open_edges"] = edges.open;
   j["open_edge_share"] = edges.open_share();
-  // Two measures against the truth. The shape: the model in its own frame, which is the world
-  // when the exploration saw the object at its initial pose. The tracking: the model at its
-  // last T_wi against the object where it then truly was (large when the object was lost).
-  for (std::size_t o = 0; o < scene.objects.size() && o < truth.size(); ++o) {
-    if (scene.objects[o].name != name_gt) continue;
-    if (const auto e = surface_error(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object)) {
-      j["surface_error_mm"] = e->mean_mm;
-      j["surface_error_p90_mm"] = e->p90_mm;
-      const SurfaceCoverage c = surface_coverage(mesh, sim_from_slam, scene.objects[o], scene.objects[o].T_world_object);
-      j["surface_coverage"] = {{"all", c.all},
-                               {"least_side", c.least_side()},
-                               {"sides_east_north_west_south", c.sides},
-                               {"top", c.top}};
-    }
-    if (const auto e = surface_error(mesh, sim_from_slam * model.world_from_object(), scene.objects[o], truth[o])) {
-      j["tracked_surface_error_mm"] = e->mean_mm;
-    }
-  }
+  j.update(truth_measures(mesh, model.world_from_object(), name_gt, scene, truth, sim_from_slam));
   return j;
 }
 

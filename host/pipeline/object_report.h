@@ -15,6 +15,7 @@
 #include "host/core/pose.h"
 #include "host/discovery/candidates.h"
 #include "host/discovery/video_segmentation.h"
+#include "host/mesh/mesh.h"
 #include "host/objects/object_learner.h"
 #include "robot/sim/scene.h"
 
@@ -24,6 +25,12 @@ namespace slamm {
 // the discovery frames ("unknown" without masks: no simulator in-process).
 std::string truth_of(const discovery::Candidate& c, const discovery::LabelVideo& labels,
                      const std::vector<Image<std::uint32_t>>& masks, const sim::Scene& scene);
+
+// A model's mesh (in its own frame, posed at world_from_object) against the simulator's truth:
+// surface_error_mm (+ p90), surface_coverage and tracked_surface_error_mm, as report.json has
+// them; empty when `name_gt` is not a scene object. See learn_report for the arguments.
+nlohmann::json truth_measures(const Mesh& mesh, const Pose& world_from_object, const std::string& name_gt,
+                              const sim::Scene& scene, const std::vector<sim::Pose>& truth, const Pose& sim_from_slam);
 
 // A verified object's learned model: exported, measured against the simulator's truth
 // (sim_from_slam takes the run's world into the simulator's; `truth`: the objects' true poses

@@ -434,6 +434,26 @@ void run_loop(const RunOptions& o) {
       break;
     }
     nlohmann::json result = outcome_json(first, w);
+    // What each phase left of the model, against the truth (empty without a simulator): the
+    // poke's as its report had it, then the model after each grasp.
+    nlohmann::json phases = nlohmann::json::array();
+    const auto phase = [&](const char* after, nlohmann::json measures) {
+      if (measures.empty()) return;
+      measures["after"] = after;
+      phases.push_back(std::move(measures));
+    };
+    const auto measured_now = [&](const char* after) {
+      const Mesh mesh = l.learner->model().mesh();
+      if (mesh.empty()) return;
+      phase(after, truth_measures(mesh, l.learner->model().world_from_object(), learned[l.report]["name_gt"], scene,
+                                  w.truth_poses, ex.slam_from_head.inverse()));
+    };
+    nlohmann::json poked = nlohmann::json::object();
+    for (const char* key : {"surface_error_mm", "surface_error_p90_mm", "surface_coverage", "tracked_surface_error_mm"}) {
+      if (learned[l.report].contains(key)) poked[key] = learned[l.report][key];
+    }
+    phase("poke", poked);
+    measured_now("grasp");
     if (first == Held::held && o.regrasp && w.closing_in_object) {
       // Across the first grasp's fingers, where the model now has the object. On the box the
       // first grasp took it by: it stands where the hand put it back, and the model's own box
@@ -441,11 +461,13 @@ void run_loop(const RunOptions& o) {
       // left the open fingers 1 mm less room each side).
       const Eigen::Vector3d closing = l.learner->model().world_from_object().linear() * *w.closing_in_object;
       result["regrasp"] = outcome_json(grasp(l, {.closing_across = closing}, "regrasp", w, box), w);
+      measured_now("regrasp");
     }
     const nlohmann::json before = learned[l.report];
     learned[l.report] = learn_report(o.out, before["id"].get<int>(), candidates[i], before["name_gt"], l.learner.get(),
                                      "", w.last_live, scene, w.truth_poses, ex.slam_from_head.inverse(), "grasp");
     learned[l.report]["grasp"] = result;
+    if (!phases.empty()) learned[l.report]["phases"] = phases;
     break;
   }
 

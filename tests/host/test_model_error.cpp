@@ -1,6 +1,7 @@
 // surface_error and surface_coverage against meshes made from the true surface itself, on a box
 // at a fresh random pose: the whole surface is covered side by side with no error; a face
-// taken away leaves its side (and only its side) uncovered; the mesh's own frame is applied.
+// taken away leaves its side (and only its side) uncovered, the bottom's too; the mesh's own
+// frame is applied.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,6 +70,7 @@ TEST(ModelError, TheTrueSurfaceIsCoveredOnEverySideWithNoError) {
   EXPECT_GT(s.all, 0.99);
   EXPECT_GT(s.least_side(), 0.99);
   EXPECT_GT(s.top, 0.99);
+  EXPECT_GT(s.bottom, 0.99);
   // Measured where the object truly is: the box moved 1 cm along each of its axes is covered
   // only where its faces cross the mesh's.
   const Pose off = c.box.T_world_object * Eigen::Translation3d(0.01, 0.01, 0.01);
@@ -92,7 +94,22 @@ TEST(ModelError, AFaceNeverSeenLeavesItsSideUncovered) {
   }
   EXPECT_EQ(s.least_side(), s.sides[c.face_side]);
   EXPECT_GT(s.top, 0.99);
+  EXPECT_GT(s.bottom, 0.99);
   EXPECT_LT(s.all, 0.95);
+}
+
+// The underside, which an object standing on the table never shows, is measured on its own
+// and left out of `all`.
+TEST(ModelError, AnUnseenBottomIsMeasuredApartFromTheRest) {
+  std::mt19937 rng(test::fresh_seed());
+  const BoxCase c = random_box(rng);
+  const double bottom = -c.box.parts[0].shape.extents.z() / 2;
+  const Mesh mesh = surface_mesh(c, [&](const Eigen::Vector3d& p) { return p.z() < bottom + 0.0015; });
+  const SurfaceCoverage s = surface_coverage(mesh, c.sim_from_mesh, c.box, c.box.T_world_object);
+  EXPECT_LT(s.bottom, 0.35);
+  EXPECT_GT(s.all, 0.99);
+  EXPECT_GT(s.least_side(), 0.99);
+  EXPECT_GT(s.top, 0.99);
 }
 
 }  // namespace
