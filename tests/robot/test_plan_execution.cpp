@@ -10,11 +10,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "robot/hardware/sim_robot.h"
+#include "robot/kinematics/forward_kinematics.h"
 #include "robot/planning/joint_space_planner.h"
 #include "robot/planning/manipulation_planner.h"
 #include "robot/planning/plan_commands.h"
@@ -37,14 +40,22 @@ std::vector<Eigen::Vector3d> positions(const SimRobot& robot) {
   return p;
 }
 
-// Runs the plan's commands on the robot, each to its end.
-void execute(SimRobot& robot, const ManipulationPlan& plan) {
+// Runs the plan's commands on the robot, each to its end; `during` (may be empty) is called every
+// quarter of a second of a trajectory's run.
+void execute(SimRobot& robot, const ManipulationPlan& plan,
+             const std::function<void(const PlanCommand&)>& during = {}) {
   for (const PlanCommand& c : plan_commands(plan)) {
     const hardware::CommandResult sent =
         c.kind == PlanCommand::Kind::gripper ? robot.gripper(c.side, c.grip)
                                              : robot.send_trajectory(c.trajectory);
     ASSERT_TRUE(sent.ok()) << plan.object << ": " << c.label << " refused: "
                            << hardware::to_string(sent.error) << ": " << sent.detail;
+    if (during && c.kind != PlanCommand::Kind::gripper) {
+      for (double t = 0; t < c.trajectory.duration(); t += 0.25) {
+        robot.advance(0.25);
+        during(c);
+      }
+    }
     const double budget = c.trajectory.duration() + 5.0;
     const hardware::CommandResult done = robot.wait(budget);
     ASSERT_TRUE(done.ok()) << plan.object << ": " << c.label << " ended "
@@ -130,9 +141,10 @@ TEST(PlanExecution, EveryObjectsPlanRunsOnTheSimulatedRobot) {
   }
 }
 
-// A grasp that puts the figure back, then a second grasp across the first: the figure stands
-// where it stood (the place is the lift backwards), the gripper let go of it, and the second
-// grasp's fingers close at least 60 degrees from the first's - what they hid is in view.
+// A grasp that puts the figure back, then a second grasp across the first: the figure stays in
+// the fingers while it is carried and turned (measured: how far it slides and swings there),
+// stands where it stood (the place is the lift backwards), the gripper let go of it, and the
+// second grasp's fingers close at least 60 degrees from the first's - what they hid is in view.
 TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   seed_once();
   const sim::Scene scene = sim::default_scene();
@@ -157,7 +169,28 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   ASSERT_TRUE(first.ok()) << to_string(first.failure().reason) << ": " << first.failure().detail;
   ASSERT_EQ(first.plan().kind, PlanKind::grasp);
   ASSERT_EQ(first.plan().segments.back().kind, SegmentKind::retreat);
-  ASSERT_NO_FATAL_FAILURE(execute(robot, first.plan()));
+  // Where the figure sits in the hand while it is carried, against where it sat as the lift
+  // began: what the run's GraspFollower assumes fixed. Held by its top, it slides and swings
+  // about the fingers' axis as the hand turns it.
+  const Eigen::Isometry3d T_world_base = planning_scene_from(scene).T_world_base;
+  const robot::ArmModel& arm_model = robot.model().arm(first.plan().arm);
+  std::optional<Eigen::Isometry3d> lifted_in_hand;
+  double slid = 0, swung = 0;
+  const auto in_hand = [&](const PlanCommand& c) {
+    if (!c.holds_object) return;
+    const hardware::JointState& js = robot.joint_state();
+    const robot::JointVector& q = first.plan().arm == robot::Side::left ? js.position.left : js.position.right;
+    const Eigen::Isometry3d T = (T_world_base * robot::endpoint_pose(arm_model, q)).inverse() *
+                                robot.world().object_pose(index);
+    if (!lifted_in_hand) lifted_in_hand = T;
+    slid = std::max(slid, (T.translation() - lifted_in_hand->translation()).norm());
+    swung = std::max(swung, Eigen::AngleAxisd(lifted_in_hand->linear().transpose() * T.linear()).angle());
+  };
+  ASSERT_NO_FATAL_FAILURE(execute(robot, first.plan(), in_hand));
+  std::printf("[ measure  ] carried, the figure slid up to %.1f mm and turned up to %.1f deg in the fingers\n",
+              slid * 1e3, swung * 180 / std::numbers::pi);
+  EXPECT_LT(slid, 0.02) << "held, it does not slide out";
+  EXPECT_LT(swung, 10 * std::numbers::pi / 180);
   robot.advance(kSettleS);
   const Eigen::Isometry3d placed = robot.world().object_pose(index);
   const double moved = (placed.translation() - stood.translation()).norm();
@@ -171,7 +204,6 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   EXPECT_GT(open, finger_position_for_width(robot.model(), first.plan().arm, first.plan().grasp->width))
       << "the fingers let go";
 
-  const Eigen::Isometry3d T_world_base = planning_scene_from(scene).T_world_base;
   const Eigen::Vector3d closed_along = T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
   const PlanOutcome second = plan_figure_grasp({.closing_across = closed_along});
   ASSERT_TRUE(second.ok()) << to_string(second.failure().reason) << ": " << second.failure().detail;
