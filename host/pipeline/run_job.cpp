@@ -434,22 +434,25 @@ void run_loop(const RunOptions& o) {
       break;
     }
     nlohmann::json result = outcome_json(first, w);
-    // What each phase left of the model, against the truth (empty without a simulator): the
-    // poke's as its report had it, then the model after each grasp.
+    // What each phase left of the model, against the truth (none without a simulator): the
+    // poke's as its report had it, then the model after each grasp, with the frames fused.
     nlohmann::json phases = nlohmann::json::array();
     const auto phase = [&](const char* after, nlohmann::json measures) {
-      if (measures.empty()) return;
+      if (!measures.contains("surface_error_mm")) return;
       measures["after"] = after;
       phases.push_back(std::move(measures));
     };
     const auto measured_now = [&](const char* after) {
       const Mesh mesh = l.learner->model().mesh();
       if (mesh.empty()) return;
-      phase(after, truth_measures(mesh, l.learner->model().world_from_object(), learned[l.report]["name_gt"], scene,
-                                  w.truth_poses, ex.slam_from_head.inverse()));
+      nlohmann::json measures = truth_measures(mesh, l.learner->model().world_from_object(), learned[l.report]["name_gt"],
+                                               scene, w.truth_poses, ex.slam_from_head.inverse());
+      measures["frames_fused"] = l.learner->model().frames_fused();
+      phase(after, std::move(measures));
     };
     nlohmann::json poked = nlohmann::json::object();
-    for (const char* key : {"surface_error_mm", "surface_error_p90_mm", "surface_coverage", "tracked_surface_error_mm"}) {
+    for (const char* key :
+         {"surface_error_mm", "surface_error_p90_mm", "surface_coverage", "tracked_surface_error_mm", "frames_fused"}) {
       if (learned[l.report].contains(key)) poked[key] = learned[l.report][key];
     }
     phase("poke", poked);

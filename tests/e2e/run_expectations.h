@@ -71,8 +71,15 @@ inline void expect_run(const std::filesystem::path& out, const RunExpectation& e
       EXPECT_EQ(o["grasp"]["result"], "held") << o.dump(1);
       EXPECT_GE(o["surface_coverage"]["least_side"].get<double>(), expected.grasped_least_side) << o.dump(1);
       EXPECT_GE(o["surface_coverage"]["all"].get<double>(), expected.grasped_coverage) << o.dump(1);
+      EXPECT_TRUE(o["surface_coverage"].contains("bottom")) << o.dump(1);
       if (expected.regrasped) {
         EXPECT_EQ(o["grasp"]["regrasp"]["result"], "held") << o.dump(1);
+        // What each phase left of the model: the poke's, the grasp's and the regrasp's.
+        ASSERT_EQ(o["phases"].size(), 3u) << o.dump(1);
+        EXPECT_EQ(o["phases"][0]["after"], "poke");
+        EXPECT_EQ(o["phases"][1]["after"], "grasp");
+        EXPECT_EQ(o["phases"][2]["after"], "regrasp");
+        EXPECT_EQ(o["phases"][2]["surface_error_mm"], o["surface_error_mm"]) << "the last phase is the model";
       }
       EXPECT_LE(e, 3.0) << o.dump(1);
     }
