@@ -3,7 +3,11 @@
 // as each frame's guided track (TrackOptions::guided) put it since. Without it the object's
 // model lost the figure as the arm lifted it - the arm moves it a few centimetres a frame,
 // beyond the silhouette's margin, and the hand hides half of it - and learned nothing of the
-// sides the turns showed.
+// sides the turns showed. The fingers do not hold it fixed: the default scene's figure, held by
+// its top, slides up to 9 mm and swings up to 4.6 degrees about their axis while it is turned
+// (PlanExecution measures it), and between E's accepted estimates the prediction is off by as
+// much; with the simulator's true pose in its place the figure's model was 0.87 mm instead of
+// 1.52 (session 22).
 #pragma once
 
 #include <optional>
