@@ -18,11 +18,14 @@ using robot::RobotModel;
 
 struct GeomWriter {
   const RobotPhysicsOptions& options;
+  bool finger = false;  // a finger link's geom: its contacts take finger_condim
 
   std::string common() const {
-    return fmt::format("contype=\"{}\" conaffinity=\"{}\" density=\"{}\" {} rgba=\"{}\"",
+    return fmt::format("contype=\"{}\" conaffinity=\"{}\" density=\"{}\" {}{} rgba=\"{}\"",
                        kRobotContype, kRobotConaffinity, options.density,
-                       mjcf::friction(options.friction), "0.75 0.12 0.12 1");
+                       mjcf::friction(options.friction),
+                       finger ? fmt::format(" condim=\"{}\"", options.finger_condim) : std::string(),
+                       "0.75 0.12 0.12 1");
   }
   std::string operator()(const robot::Capsule& c) const {
     if ((c.to - c.from).norm() < 1e-9) {
@@ -78,7 +81,7 @@ class BodyWriter {
                        jd.limits.lower, jd.limits.upper, servo.damping, servo.armature);
       }
     }
-    const GeomWriter geom{options_};
+    const GeomWriter geom{options_, joint && is_finger_joint(d, d.joints[*joint].name)};
     for (std::size_t i = 0; i < l.collision.size(); ++i) {
       fmt::format_to(out, "{}  <geom name=\"{}/{}\" {}/>\n", pad, robot_body_name(l.name), i,
                      std::visit(geom, l.collision[i]));

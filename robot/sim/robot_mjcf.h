@@ -53,6 +53,16 @@ struct RobotPhysicsOptions {
   // finger face tilted 0.4 rad, a poke wedged the 35 mm button into the table and MuJoCo
   // threw it 6 m. A grasp needs little: 0.5 holds the 60 g figure at 0.6 N of squeeze.
   double friction = 0.3;
+  // Contact dimensionality of the fingers' geoms (MuJoCo takes the larger of a pair's). 3: point
+  // contacts, which let a held object pivot freely about the fingers' axis (the default scene's
+  // figure swings ~4.6 deg as the hand turns it, and turned upside down to show its underside it
+  // turns over about that axis and falls out). 4 adds torsional friction about the contact
+  // normal, as a finger pad's patch has (the pair's larger torsional coefficient, 0.005 m: with
+  // the 20 N squeeze 0.1 N m): the figure then stays in the fingers upside down
+  // (PlanExecution.AFigureTurnedUpsideDownStaysOnlyInFingersThatResistTorsion). The default
+  // stays 3: with 4, the default scene's second grasp, across the figure's goggles, let it slip
+  // out, and the loop's numbers were all measured with 3.
+  int finger_condim = 3;
 };
 
 // Names in the generated model.
