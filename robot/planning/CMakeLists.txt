@@ -22,6 +22,7 @@ add_library(slamm_planning STATIC
   robot_collision_model.cpp
   target_box.cpp
   time_parameterization.cpp
+  underside_view.cpp
   view_trajectory.cpp)
 target_include_directories(slamm_planning PUBLIC ${PROJECT_SOURCE_DIR})
 # slamm_sim for the scene types and table geometry only (the planner never touches MuJoCo);

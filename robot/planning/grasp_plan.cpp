@@ -1,15 +1,18 @@
 // One grasp candidate made into an untimed plan: transit -> approach -> close -> lift ->
-// carry -> view, and to put the object back: carry -> place -> open -> retreat (the lift and
-// the approach backwards, so the object goes down where it stood). The cheap checks (IK,
-// straight lines) come before the transit's RRT-Connect.
+// carry -> view (-> underside, where asked and the arm reaches it), and to put the object back:
+// carry -> place -> open -> retreat (the lift and the approach backwards, so the object goes
+// down where it stood). The cheap checks (IK, straight lines) come before the transit's
+// RRT-Connect.
 #include <algorithm>
 
 #include "robot/kinematics/forward_kinematics.h"
 #include "robot/planning/planning_context.h"
+#include "robot/planning/underside_view.h"
 
 namespace slamm::planning {
 
-std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& g, bool put_back) {
+std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& g, const GraspRequest& request) {
+  const bool put_back = request.put_back;
   const PlannerOptions& o = ctx.options();
   const robot::RobotModel& model = ctx.planner.collision_model().model();
   const auto& grip = model.description().gripper(ctx.side);
@@ -66,6 +69,21 @@ std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate
     ++ctx.tally.no_ik;
     return std::nullopt;
   }
+  // The underside last, where the arm can show it (underside_view.h): turned in place there
+  // and back the same way, keyframe by keyframe, to where the spin ended (a fast carry from
+  // upside down swung the figure out of the fingers, MuJoCo in test_plan_execution). The view
+  // goes on without it where the arm cannot.
+  const auto under = request.show_underside
+                         ? underside_view(carrying, views.path.back(), T_endpoint_object, ctx.T_base_camera,
+                                          ctx.box.extents.maxCoeff() / 2, o.view, o.underside)
+                         : std::nullopt;
+  std::vector<JointVector> underside_path;
+  if (under) {
+    underside_path.push_back(views.path.back());
+    underside_path.insert(underside_path.end(), under->path.begin(), under->path.end());
+    underside_path.insert(underside_path.end(), under->path.rbegin() + 1, under->path.rend());
+    underside_path.push_back(views.path.back());
+  }
 
   // The expensive part last: joint-space motions, OMPL where the straight line collides.
   const auto to_view = ctx.transit(carrying, up->back(), *q_view);
@@ -82,6 +100,7 @@ std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate
   plan.target = ctx.target;
   plan.view_keyframes_requested = views.requested;
   plan.view_keyframes_reached = views.reached;
+  if (under) plan.underside_facing_deg = under->facing_deg;
   plan.segments.push_back({SegmentKind::transit, *to_pre, {}, open, free, true});
   plan.segments.push_back({SegmentKind::approach, *back, {}, open, contact, true});
   StageRules closing = contact;
@@ -90,6 +109,7 @@ std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate
   plan.segments.push_back({SegmentKind::lift, *up, {}, holding, lift, false});
   plan.segments.push_back({SegmentKind::carry, *to_view, {}, holding, carry, false});
   plan.segments.push_back({SegmentKind::view, views.path, {}, holding, carry, false});
+  if (under) plan.segments.push_back({SegmentKind::underside, underside_path, {}, holding, carry, false});
   if (put_back) {
     plan.segments.push_back({SegmentKind::carry, *to_lifted, {}, holding, carry, false});
     plan.segments.push_back({SegmentKind::place, {up->rbegin(), up->rend()}, {}, holding, lift, false});

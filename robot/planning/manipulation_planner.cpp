@@ -164,7 +164,7 @@ PlanOutcome ManipulationPlanner::plan(const PlanningScene& scene,
               ++tally.not_across;
               continue;
             }
-            if ((plan = plan_grasp(ctx, g, request.grasp.put_back))) break;
+            if ((plan = plan_grasp(ctx, g, request.grasp))) break;
           }
         } else {
           const auto gripper = gripper_geometry(robot_, side);

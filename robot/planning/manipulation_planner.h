@@ -1,8 +1,8 @@
 // Manipulation planning (paper section III-B), the entry point: given an object's pose and
 // extents, the scene and the robot's current state, a timed plan for one arm - a grasp
 // (transit to the pre-grasp, straight approach, close, lift, carry in front of the head
-// camera and turn it through views of all its sides; if asked, carry it back, put it down and
-// let go) where the gripper fits the object and IK finds a collision-free grasp, else a poke
+// camera and turn it through views of all its sides, then upside down where the arm can; if
+// asked, carry it back, put it down and let go) where the gripper fits the object and IK finds a collision-free grasp, else a poke
 // (transit to the start beside the object, straight push through it, retreat) - or a typed
 // failure. Nothing inside throws out of plan(): OMPL runs inside joint_space_planner, which
 // turns its exceptions into statuses.
@@ -16,6 +16,7 @@
 #include "robot/planning/joint_space_planner.h"
 #include "robot/planning/plan.h"
 #include "robot/planning/robot_collision_model.h"
+#include "robot/planning/underside_view.h"
 #include "robot/planning/view_trajectory.h"
 
 namespace slamm::planning {
@@ -38,6 +39,7 @@ struct PlannerOptions {
   GraspOptions grasp;
   PokeOptions poke;
   ViewOptions view;
+  UndersideOptions underside;
   LineOptions line;
   JointPlanOptions joint;
 };
@@ -52,6 +54,11 @@ struct GraspRequest {
   // fingers covered is in view this time.
   std::optional<Eigen::Vector3d> closing_across;
   double min_angle_deg = 60;
+  // After the spin, turn the object upside down in view (underside_view.h) where the arm can.
+  // Off by default: it needs fingers whose pads resist torsion (in MuJoCo, finger_condim 4 of
+  // sim::RobotPhysicsOptions; with point contacts the figure turns over and falls out), and
+  // `slamm run` does not ask for it yet (see the README).
+  bool show_underside = false;
 };
 
 struct PlanRequest {

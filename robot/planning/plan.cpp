@@ -36,6 +36,8 @@ const char* to_string(SegmentKind kind) {
       return "carry";
     case SegmentKind::view:
       return "view";
+    case SegmentKind::underside:
+      return "underside";
     case SegmentKind::poke:
       return "poke";
     case SegmentKind::retreat:

@@ -40,6 +40,7 @@ enum class SegmentKind {
   lift,           // Cartesian line up, object held
   carry,          // joint-space motion to the view start (or back above the table), object held
   view,           // turning the object in front of the head camera
+  underside,      // turning it upside down there and back, its underside to the camera
   poke,           // Cartesian line through the object, fingers closed
   retreat,        // Cartesian line up after the poke, or back to the pre-grasp after a release
   place,          // Cartesian line down to where the grasp took the object, object held
@@ -71,6 +72,9 @@ struct ManipulationPlan {
   Obstacle target;  // the object's collision geometry as planned against (base frame)
   std::vector<PlanSegment> segments;
   int view_keyframes_requested = 0, view_keyframes_reached = 0;
+  // A grasp that shows the object's underside (underside_view.h): how far its direction stays
+  // from the line of sight there.
+  std::optional<double> underside_facing_deg;
   PlanTimings timings;
 
   double duration() const { return segments.empty() ? 0 : segments.back().samples.back().t; }

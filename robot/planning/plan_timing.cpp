@@ -26,6 +26,7 @@ void time_plan(ManipulationPlan& plan, const robot::ArmModel& arm, const TimingL
     switch (s.kind) {
       case SegmentKind::transit:
       case SegmentKind::carry:
+      case SegmentKind::underside:
         s.samples = time_parameterize(s.path, limits, Blend::stop_at_vertices, t, o.sample_dt);
         break;
       case SegmentKind::view: {

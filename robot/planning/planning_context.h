@@ -55,8 +55,8 @@ struct ArmContext {
 };
 
 // A complete untimed plan for one candidate, or nothing (the reason is in the tally).
-// `put_back`: GraspRequest::put_back.
-std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& grasp, bool put_back);
+// Of the request, put_back and show_underside (closing_across chose the candidates).
+std::optional<ManipulationPlan> plan_grasp(ArmContext& ctx, const GraspCandidate& grasp, const GraspRequest& request);
 std::optional<ManipulationPlan> plan_poke(ArmContext& ctx, const PokeCandidate& poke);
 
 }  // namespace slamm::planning

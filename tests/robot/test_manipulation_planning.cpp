@@ -74,10 +74,12 @@ class DefaultScene : public ::testing::Test {
       r.target = p.estimate;
       r.current = neutral_state();
       r.T_world_camera = sim::camera_pose_in_world(*scene_, model_->head());
+      r.grasp.show_underside = true;
       p.outcome = planner_->plan(p.scene, r);
       if (p.outcome->ok()) p.ms = p.outcome->plan().timings.total_ms;
       plans_->push_back(p);
-      // The figure's grasp once more, put back after its views: every test checks it too.
+      // The figure's grasp once more, put back after its views (and its underside): every test
+      // checks it too.
       if (o.name == "yellow_figure") {
         r.grasp.put_back = true;
         p.object = o.name + " (put back)";
@@ -246,65 +248,83 @@ TEST_F(DefaultScene, ApproachAndPokeAreStraightToolLines) {
   }
 }
 
+// Where the held object is, seen from the head camera, at each sample of one kind of segment
+// of a grasp: in the image and depth range or not, and the line of sight in the object's frame
+// against the hand's direction from it (elevation: 90 side-on, 180 looking at the underside)
+// and about it (azimuth: which side faces the camera).
+struct HeldSample {
+  double t = 0;
+  bool in_image = false;
+  double elevation_deg = 0, azimuth = 0;
+};
+
+std::vector<HeldSample> held_samples(const ScenePlan& p, const ManipulationPlan& plan, SegmentKind kind,
+                                     const robot::RobotModel& model, const sim::Scene& scene) {
+  const sim::Camera& cam = scene.camera;
+  const robot::ArmModel& arm = model.arm(plan.arm);
+  const auto segment = std::find_if(plan.segments.begin(), plan.segments.end(),
+                                    [&](const PlanSegment& s) { return s.kind == kind; });
+  const auto approach = std::find_if(plan.segments.begin(), plan.segments.end(),
+                                     [](const PlanSegment& s) { return s.kind == SegmentKind::approach; });
+  if (segment == plan.segments.end() || approach == plan.segments.end()) return {};
+  const Eigen::Isometry3d T_base_world = p.scene.T_world_base.inverse();
+  const Eigen::Isometry3d T_base_box = T_base_world * p.estimate.T_world_object;
+  const Eigen::Isometry3d T_endpoint_object = robot::endpoint_pose(arm, approach->path.back()).inverse() * T_base_box;
+  const Eigen::Isometry3d T_base_camera = T_base_world * sim::camera_pose_in_world(scene, model.head());
+  const Eigen::Isometry3d T_camera_base = T_base_camera.inverse();
+  // In the object's frame: the hand's direction (fixed) and the camera's.
+  const Eigen::Vector3d hand = -T_endpoint_object.linear().transpose().col(2);
+  const Eigen::Vector3d across = hand.unitOrthogonal(), across2 = hand.cross(across);
+  std::vector<HeldSample> out;
+  for (const TimedWaypoint& w : segment->samples) {
+    const Eigen::Isometry3d T_base_object = robot::endpoint_pose(arm, w.q) * T_endpoint_object;
+    const Eigen::Vector3d pc = T_camera_base * T_base_object.translation();
+    const double u = cam.fx * pc.x() / pc.z() + cam.cx, v = cam.fy * pc.y() / pc.z() + cam.cy;
+    const Eigen::Vector3d c = (T_base_object.inverse() * T_base_camera.translation()).normalized();
+    out.push_back({.t = w.t,
+                   .in_image = pc.z() >= cam.min_depth && pc.z() <= cam.max_depth && u >= 0 && v >= 0 &&
+                               u <= cam.width && v <= cam.height,
+                   .elevation_deg = std::acos(std::clamp(c.dot(hand), -1.0, 1.0)) / kDeg,
+                   .azimuth = std::atan2(c.dot(across2), c.dot(across))});
+  }
+  return out;
+}
+
 // The grasped object stays in the head camera's image and depth range while it is turned,
 // for at least a recording's length (500 frames at 20 FPS); the hand stays beside it in the
 // image (its direction from the object nearly square to the line of sight: from above it hid
 // most of the figure) while the object spins, so that every side comes round to face the
 // camera, and it tilts the object's ends into view.
 TEST_F(DefaultScene, GraspedObjectIsShownToTheCameraFromAllSides) {
-  const sim::Camera& cam = scene_->camera;
   for (const ScenePlan& p : *plans_) {
     ASSERT_TRUE(p.outcome->ok()) << p.object;
     const ManipulationPlan& plan = p.outcome->plan();
     if (plan.kind != PlanKind::grasp) continue;
-    const robot::ArmModel& arm = model_->arm(plan.arm);
-    const auto view =
-        std::find_if(plan.segments.begin(), plan.segments.end(),
-                     [](const PlanSegment& s) { return s.kind == SegmentKind::view; });
-    const auto approach =
-        std::find_if(plan.segments.begin(), plan.segments.end(),
-                     [](const PlanSegment& s) { return s.kind == SegmentKind::approach; });
-    ASSERT_NE(view, plan.segments.end());
-    ASSERT_NE(approach, plan.segments.end());
-    const Eigen::Isometry3d T_base_world = p.scene.T_world_base.inverse();
-    const Eigen::Isometry3d T_base_box = T_base_world * p.estimate.T_world_object;
-    const Eigen::Isometry3d T_endpoint_object =
-        robot::endpoint_pose(arm, approach->path.back()).inverse() * T_base_box;
-    const Eigen::Isometry3d T_base_camera = T_base_world * sim::camera_pose_in_world(*scene_, model_->head());
-    const Eigen::Isometry3d T_camera_base = T_base_camera.inverse();
-    const double duration = view->samples.back().t - view->samples.front().t;
-    // In the object's frame: the hand's direction (fixed) and the camera's, whose azimuth
-    // about the hand's says which side faces the camera.
-    const Eigen::Vector3d hand = -T_endpoint_object.linear().transpose().col(2);
-    const Eigen::Vector3d across = hand.unitOrthogonal(), across2 = hand.cross(across);
+    const std::vector<HeldSample> view = held_samples(p, plan, SegmentKind::view, *model_, *scene_);
+    ASSERT_FALSE(view.empty()) << p.object;
     std::vector<double> azimuths;
     double elevation_lo = 180, elevation_hi = 0;
     int outside = 0, hand_beside = 0;
-    for (const TimedWaypoint& w : view->samples) {
-      const Eigen::Isometry3d T_base_object = robot::endpoint_pose(arm, w.q) * T_endpoint_object;
-      const Eigen::Vector3d pc = T_camera_base * T_base_object.translation();
-      const double u = cam.fx * pc.x() / pc.z() + cam.cx, v = cam.fy * pc.y() / pc.z() + cam.cy;
-      if (pc.z() < cam.min_depth || pc.z() > cam.max_depth || u < 0 || v < 0 || u > cam.width ||
-          v > cam.height)
-        ++outside;
-      const Eigen::Vector3d c = (T_base_object.inverse() * T_base_camera.translation()).normalized();
-      const double elevation = std::acos(std::clamp(c.dot(hand), -1.0, 1.0)) / kDeg;  // 90: side-on
-      elevation_lo = std::min(elevation_lo, elevation);
-      elevation_hi = std::max(elevation_hi, elevation);
-      hand_beside += elevation > 70;
-      azimuths.push_back(std::atan2(c.dot(across2), c.dot(across)));
+    for (const HeldSample& h : view) {
+      outside += !h.in_image;
+      elevation_lo = std::min(elevation_lo, h.elevation_deg);
+      elevation_hi = std::max(elevation_hi, h.elevation_deg);
+      hand_beside += h.elevation_deg > 70;
+      azimuths.push_back(h.azimuth);
     }
+    const double duration = view.back().t - view.front().t;
     // The widest arc of azimuths seen: 360 degrees less the largest gap between them.
     std::sort(azimuths.begin(), azimuths.end());
     double gap = azimuths.front() + 2 * std::numbers::pi - azimuths.back();
     for (std::size_t i = 1; i < azimuths.size(); ++i) gap = std::max(gap, azimuths[i] - azimuths[i - 1]);
     const double arc = 360 - gap / kDeg;
-    const double beside = static_cast<double>(hand_beside) / static_cast<double>(view->samples.size());
+    const double beside = static_cast<double>(hand_beside) / static_cast<double>(view.size());
+    const double fps = scene_->camera.fps;
     std::printf(
         "[ measure  ] %s view: %.1f s (%d frames at %.0f FPS), %d/%d keyframes, sides facing the "
         "camera over %.0f deg about the gripper's axis, the line of sight %.0f..%.0f deg from the "
         "hand's direction, over 70 deg in %.0f %% of the samples, %d samples off-image\n",
-        p.object.c_str(), duration, static_cast<int>(std::lround(duration * cam.fps)), cam.fps,
+        p.object.c_str(), duration, static_cast<int>(std::lround(duration * fps)), fps,
         plan.view_keyframes_reached, plan.view_keyframes_requested, arc, elevation_lo, elevation_hi,
         100 * beside, outside);
     EXPECT_GE(duration, planner_->options().view.duration_s() - 1e-6);
@@ -312,6 +332,48 @@ TEST_F(DefaultScene, GraspedObjectIsShownToTheCameraFromAllSides) {
     EXPECT_GE(arc, 300);                            // the sides all come round
     EXPECT_GE(beside, 0.7);                         // with the hand beside the object
     EXPECT_GE(elevation_hi - elevation_lo, 40);     // and the ends tilt into view
+  }
+}
+
+// After the spin, the figure is turned upside down in view, its underside towards the camera
+// (which the spin never shows: the line of sight stays within 97 deg of the hand's
+// direction), and back to where the spin ended, ready for the carry.
+TEST_F(DefaultScene, AGraspedObjectsUndersideIsTurnedToTheCamera) {
+  for (const ScenePlan& p : *plans_) {
+    const ManipulationPlan& plan = p.outcome->plan();
+    if (plan.kind != PlanKind::grasp) continue;
+    ASSERT_TRUE(plan.underside_facing_deg) << p.object << ": no underside view";
+    const std::vector<HeldSample> under = held_samples(p, plan, SegmentKind::underside, *model_, *scene_);
+    ASSERT_FALSE(under.empty()) << p.object;
+    int outside = 0;
+    double facing_lo = 180, facing_s = 0;
+    for (std::size_t i = 0; i < under.size(); ++i) {
+      const double facing = 180 - under[i].elevation_deg;  // the underside's direction from the line of sight
+      outside += !under[i].in_image;
+      facing_lo = std::min(facing_lo, facing);
+      if (facing <= 45 && i > 0) facing_s += under[i].t - under[i - 1].t;
+    }
+    std::printf("[ measure  ] %s underside: %.1f s, facing the camera within %.0f deg (planned %.0f), "
+                "within 45 deg for %.1f s, %d samples off-image\n",
+                p.object.c_str(), under.back().t - under.front().t, facing_lo, *plan.underside_facing_deg,
+                facing_s, outside);
+    EXPECT_EQ(outside, 0);
+    EXPECT_LE(facing_lo, 40);
+    EXPECT_GE(facing_s, 2.0);
+    const auto u = std::find_if(plan.segments.begin(), plan.segments.end(),
+                                [](const PlanSegment& s) { return s.kind == SegmentKind::underside; });
+    EXPECT_EQ(u->path.front(), u->path.back()) << "it ends where the spin ended";
+    // Not asked for, there is none.
+    PlanRequest r;
+    r.target = p.estimate;
+    r.current = neutral_state();
+    r.T_world_camera = sim::camera_pose_in_world(*scene_, model_->head());
+    r.grasp.show_underside = false;
+    const PlanOutcome without = planner_->plan(p.scene, r);
+    ASSERT_TRUE(without.ok());
+    EXPECT_FALSE(without.plan().underside_facing_deg);
+    EXPECT_TRUE(std::none_of(without.plan().segments.begin(), without.plan().segments.end(),
+                             [](const PlanSegment& s) { return s.kind == SegmentKind::underside; }));
   }
 }
 

@@ -71,6 +71,32 @@ sim::Scene scene_now(const SimRobot& robot, const sim::Scene& scene) {
   return now;
 }
 
+// Where a held object sits in the hand, sampled while a plan runs (execute's `during`): how far
+// it slid and turned from where it sat as the first holding command began, and how near it came
+// to upside down (gravity along its own up axis: 1).
+struct InHand {
+  InHand(SimRobot& robot, const sim::Scene& scene, robot::Side arm, std::size_t object)
+      : robot(robot), arm(arm), object(object), T_world_base(planning_scene_from(scene).T_world_base) {}
+  void sample(const PlanCommand& c) {
+    if (!c.holds_object) return;
+    const hardware::JointState& js = robot.joint_state();
+    const robot::JointVector& q = arm == robot::Side::left ? js.position.left : js.position.right;
+    const Eigen::Isometry3d T_world_object = robot.world().object_pose(object);
+    const Eigen::Isometry3d T =
+        (T_world_base * robot::endpoint_pose(robot.model().arm(arm), q)).inverse() * T_world_object;
+    if (!lifted) lifted = T;
+    slid = std::max(slid, (T.translation() - lifted->translation()).norm());
+    swung = std::max(swung, Eigen::AngleAxisd(lifted->linear().transpose() * T.linear()).angle());
+    upside_down = std::max(upside_down, -T_world_object.linear().col(2).z());
+  }
+  SimRobot& robot;
+  robot::Side arm;
+  std::size_t object;
+  Eigen::Isometry3d T_world_base;
+  std::optional<Eigen::Isometry3d> lifted;
+  double slid = 0, swung = 0, upside_down = -1;
+};
+
 void seed_once() {
   quiet_ompl_logging();
   // OMPL seeds once per process (before its first draw): repeatable as long as the order of
@@ -172,25 +198,13 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   // Where the figure sits in the hand while it is carried, against where it sat as the lift
   // began: what the run's GraspFollower assumes fixed. Held by its top, it slides and swings
   // about the fingers' axis as the hand turns it.
-  const Eigen::Isometry3d T_world_base = planning_scene_from(scene).T_world_base;
-  const robot::ArmModel& arm_model = robot.model().arm(first.plan().arm);
-  std::optional<Eigen::Isometry3d> lifted_in_hand;
-  double slid = 0, swung = 0;
-  const auto in_hand = [&](const PlanCommand& c) {
-    if (!c.holds_object) return;
-    const hardware::JointState& js = robot.joint_state();
-    const robot::JointVector& q = first.plan().arm == robot::Side::left ? js.position.left : js.position.right;
-    const Eigen::Isometry3d T = (T_world_base * robot::endpoint_pose(arm_model, q)).inverse() *
-                                robot.world().object_pose(index);
-    if (!lifted_in_hand) lifted_in_hand = T;
-    slid = std::max(slid, (T.translation() - lifted_in_hand->translation()).norm());
-    swung = std::max(swung, Eigen::AngleAxisd(lifted_in_hand->linear().transpose() * T.linear()).angle());
-  };
+  InHand held(robot, scene, first.plan().arm, index);
+  const auto in_hand = [&](const PlanCommand& c) { held.sample(c); };
   ASSERT_NO_FATAL_FAILURE(execute(robot, first.plan(), in_hand));
   std::printf("[ measure  ] carried, the figure slid up to %.1f mm and turned up to %.1f deg in the fingers\n",
-              slid * 1e3, swung * 180 / std::numbers::pi);
-  EXPECT_LT(slid, 0.02) << "held, it does not slide out";
-  EXPECT_LT(swung, 10 * std::numbers::pi / 180);
+              held.slid * 1e3, held.swung * 180 / std::numbers::pi);
+  EXPECT_LT(held.slid, 0.02) << "held, it does not slide out";
+  EXPECT_LT(held.swung, 10 * std::numbers::pi / 180);
   robot.advance(kSettleS);
   const Eigen::Isometry3d placed = robot.world().object_pose(index);
   const double moved = (placed.translation() - stood.translation()).norm();
@@ -204,10 +218,10 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   EXPECT_GT(open, finger_position_for_width(robot.model(), first.plan().arm, first.plan().grasp->width))
       << "the fingers let go";
 
-  const Eigen::Vector3d closed_along = T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
+  const Eigen::Vector3d closed_along = held.T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
   const PlanOutcome second = plan_figure_grasp({.closing_across = closed_along});
   ASSERT_TRUE(second.ok()) << to_string(second.failure().reason) << ": " << second.failure().detail;
-  const Eigen::Vector3d closes_along = T_world_base.linear() * second.plan().grasp->grasp.linear().col(1);
+  const Eigen::Vector3d closes_along = held.T_world_base.linear() * second.plan().grasp->grasp.linear().col(1);
   const double across = std::acos(std::abs(closes_along.dot(closed_along))) * 180 / std::numbers::pi;
   std::printf("[ measure  ] the second grasp closes %.0f deg from the first (%s)\n", across,
               second.plan().grasp->label.c_str());
@@ -215,6 +229,51 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   ASSERT_NO_FATAL_FAILURE(execute(robot, second.plan()));
   EXPECT_GT(robot.world().object_pose(index).translation().z() - placed.translation().z(), 0.05)
       << "the second grasp holds it up";
+}
+
+// The grasp that also turns the figure upside down to show the camera its underside
+// (GraspRequest::show_underside), run with two models of the fingers' contacts: point contacts
+// (MuJoCo's condim 3, the simulator's default) and pads that resist torsion about their normal
+// (condim 4). With pads the figure stays in the fingers upside down and is put back where it
+// stood; with point contacts it pivots about the fingers' axis, turns over and falls out
+// (measured, not asserted: it is why show_underside is off by default).
+TEST(PlanExecution, AFigureTurnedUpsideDownStaysOnlyInFingersThatResistTorsion) {
+  seed_once();
+  const sim::Scene scene = sim::default_scene();
+  for (const int condim : {4, 3}) {
+    SCOPED_TRACE(condim);
+    hardware::SimRobotOptions sim_options;
+    sim_options.physics.robot.finger_condim = condim;
+    SimRobot robot(scene, sim_options);
+    robot.advance(0.2);
+    const std::size_t index = *robot.world().find_object("yellow_figure");
+    const Eigen::Isometry3d stood = robot.world().object_pose(index);
+    PlannerOptions options;
+    options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
+    const ManipulationPlanner planner(robot.model(), options);
+    const sim::Scene now = scene_now(robot, scene);
+    PlanRequest request;
+    request.target = estimate_from_object(now.objects[index]);
+    request.current = robot.joint_state().position;
+    request.T_world_camera = sim::camera_pose_in_world(scene, robot.model().head());
+    request.grasp = {.put_back = true, .show_underside = true};
+    const PlanOutcome plan = planner.plan(planning_scene_from(now, "yellow_figure"), request);
+    ASSERT_TRUE(plan.ok()) << to_string(plan.failure().reason) << ": " << plan.failure().detail;
+    ASSERT_TRUE(plan.plan().underside_facing_deg);
+    InHand held(robot, scene, plan.plan().arm, index);
+    ASSERT_NO_FATAL_FAILURE(execute(robot, plan.plan(), [&](const PlanCommand& c) { held.sample(c); }));
+    robot.advance(kSettleS);
+    const double moved = (robot.world().object_pose(index).translation() - stood.translation()).norm();
+    std::printf("[ measure  ] condim %d: turned to %.0f deg from upside down, the figure slid up to %.1f mm and "
+                "turned up to %.1f deg in the fingers, ends %.1f mm from where it stood\n",
+                condim, std::acos(std::clamp(held.upside_down, -1.0, 1.0)) * 180 / std::numbers::pi,
+                held.slid * 1e3, held.swung * 180 / std::numbers::pi, moved * 1e3);
+    if (condim == 3) continue;
+    EXPECT_GT(held.upside_down, std::cos(45 * std::numbers::pi / 180)) << "its underside was turned up to the camera";
+    EXPECT_LT(held.slid, 0.02) << "held, it does not slide out";
+    EXPECT_LT(held.swung, 10 * std::numbers::pi / 180);
+    EXPECT_LT(moved, 0.01) << "put back where it stood";
+  }
 }
 
 // The planner and the safety layer read one workspace, and a state the planner accepts is
