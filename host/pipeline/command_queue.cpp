@@ -76,8 +76,12 @@ void CommandQueue::expand_plan(int frame, const Step& s) {
   if (s.plan.allow_grasp && plan.kind != planning::PlanKind::grasp) {
     std::fprintf(stdout, "%s: no grasp fits, the planner chose a poke (%s)\n", s.label.c_str(), plan.timings.search.c_str());
   }
-  std::fprintf(stdout, "%s: %s with the %s arm, %.1f s (planned in %.0f ms)\n", s.label.c_str(),
-               planning::to_string(plan.kind), robot::to_string(plan.arm), plan.duration(), ms);
+  const std::string underside =
+      plan.kind != planning::PlanKind::grasp || !request.grasp.show_underside ? ""
+      : plan.underside_facing_deg            ? fmt::format(", its underside shown {:.0f} deg from the line of sight", *plan.underside_facing_deg)
+                                             : ", its underside out of reach";
+  std::fprintf(stdout, "%s: %s with the %s arm, %.1f s%s (planned in %.0f ms)\n", s.label.c_str(),
+               planning::to_string(plan.kind), robot::to_string(plan.arm), plan.duration(), underside.c_str(), ms);
   std::fflush(stdout);
   record(frame, s.label, fmt::format("planned: {} with the {} arm, {:.2f} s", planning::to_string(plan.kind),
                                      robot::to_string(plan.arm), plan.duration()));
