@@ -75,8 +75,8 @@ sim::Scene scene_now(const SimRobot& robot, const sim::Scene& scene) {
 // it slid and turned from where it sat as the first holding command began, and how near it came
 // to upside down (gravity along its own up axis: 1).
 struct InHand {
-  InHand(SimRobot& robot, const sim::Scene& scene, robot::Side arm, std::size_t object)
-      : robot(robot), arm(arm), object(object), T_world_base(planning_scene_from(scene).T_world_base) {}
+  InHand(SimRobot& r, const sim::Scene& scene, robot::Side side, std::size_t index)
+      : robot(r), arm(side), object(index), T_world_base(planning_scene_from(scene).T_world_base) {}
   void sample(const PlanCommand& c) {
     if (!c.holds_object) return;
     const hardware::JointState& js = robot.joint_state();
@@ -96,6 +96,21 @@ struct InHand {
   std::optional<Eigen::Isometry3d> lifted;
   double slid = 0, swung = 0, upside_down = -1;
 };
+
+// A grasp of the figure from where the robot and the figure are now; the planner gets the
+// camera the renderer uses.
+PlanOutcome plan_figure(SimRobot& robot, const sim::Scene& scene, const GraspRequest& grasp) {
+  PlannerOptions options;
+  options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
+  const ManipulationPlanner planner(robot.model(), options);
+  const sim::Scene now = scene_now(robot, scene);
+  PlanRequest request;
+  request.target = estimate_from_object(now.objects[*robot.world().find_object("yellow_figure")]);
+  request.current = robot.joint_state().position;
+  request.T_world_camera = sim::camera_pose_in_world(scene, robot.model().head());
+  request.grasp = grasp;
+  return planner.plan(planning_scene_from(now, "yellow_figure"), request);
+}
 
 void seed_once() {
   quiet_ompl_logging();
@@ -178,18 +193,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   robot.advance(0.2);
   const std::size_t index = *robot.world().find_object("yellow_figure");
   const Eigen::Isometry3d stood = robot.world().object_pose(index);
-  PlannerOptions options;
-  options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
-  const ManipulationPlanner planner(robot.model(), options);
-  const auto plan_figure_grasp = [&](const GraspRequest& grasp) {
-    const sim::Scene now = scene_now(robot, scene);
-    PlanRequest request;
-    request.target = estimate_from_object(now.objects[index]);
-    request.current = robot.joint_state().position;
-    request.T_world_camera = sim::camera_pose_in_world(scene, robot.model().head());
-    request.grasp = grasp;
-    return planner.plan(planning_scene_from(now, "yellow_figure"), request);
-  };
+  const auto plan_figure_grasp = [&](const GraspRequest& grasp) { return plan_figure(robot, scene, grasp); };
 
   const PlanOutcome first = plan_figure_grasp({.put_back = true});
   ASSERT_TRUE(first.ok()) << to_string(first.failure().reason) << ": " << first.failure().detail;
@@ -248,16 +252,7 @@ TEST(PlanExecution, AFigureTurnedUpsideDownStaysOnlyInFingersThatResistTorsion) 
     robot.advance(0.2);
     const std::size_t index = *robot.world().find_object("yellow_figure");
     const Eigen::Isometry3d stood = robot.world().object_pose(index);
-    PlannerOptions options;
-    options.joint.time_limit_s = 5.0;  // the dev preset's sanitizers slow collision checks ~100x
-    const ManipulationPlanner planner(robot.model(), options);
-    const sim::Scene now = scene_now(robot, scene);
-    PlanRequest request;
-    request.target = estimate_from_object(now.objects[index]);
-    request.current = robot.joint_state().position;
-    request.T_world_camera = sim::camera_pose_in_world(scene, robot.model().head());
-    request.grasp = {.put_back = true, .show_underside = true};
-    const PlanOutcome plan = planner.plan(planning_scene_from(now, "yellow_figure"), request);
+    const PlanOutcome plan = plan_figure(robot, scene, {.put_back = true, .show_underside = true});
     ASSERT_TRUE(plan.ok()) << to_string(plan.failure().reason) << ": " << plan.failure().detail;
     ASSERT_TRUE(plan.plan().underside_facing_deg);
     InHand held(robot, scene, plan.plan().arm, index);
