@@ -144,7 +144,9 @@ std::optional<UndersideView> underside_view(const CollisionChecker& carrying, co
   out.turn_keyframes = static_cast<int>(out.path.size());
   // The sweep: tilted either way about two axes across the line of sight, back in between.
   const Eigen::Vector3d to_camera = (camera - out.hold_point).normalized();
-  const Eigen::Vector3d across = to_camera.cross(Eigen::Vector3d::UnitZ()).normalized();
+  // Horizontal where the line of sight is not vertical.
+  const Eigen::Vector3d horizontal = to_camera.cross(Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d across = horizontal.norm() > 1e-6 ? horizontal.normalized() : to_camera.unitOrthogonal();
   const Eigen::Vector3d across2 = to_camera.cross(across);
   for (const Eigen::Vector3d& axis : {across, across2}) {
     for (const double tilt : {o.sweep_deg, -o.sweep_deg, 0.0}) {

@@ -16,6 +16,7 @@
 
 #include "robot/kinematics/forward_kinematics.h"
 #include "robot/kinematics/ik.h"
+#include "robot/planning/collision_checker.h"
 #include "robot/planning/grasp_generator.h"
 #include "robot/planning/gripper_geometry.h"
 #include "robot/planning/joint_space_planner.h"
@@ -23,6 +24,7 @@
 #include "robot/planning/poke_generator.h"
 #include "robot/planning/target_box.h"
 #include "robot/planning/time_parameterization.h"
+#include "robot/planning/underside_view.h"
 #include "robot/sim/scene_parser.h"
 
 namespace slamm::planning {
@@ -375,6 +377,37 @@ TEST_F(DefaultScene, AGraspedObjectsUndersideIsTurnedToTheCamera) {
     EXPECT_TRUE(std::none_of(without.plan().segments.begin(), without.plan().segments.end(),
                              [](const PlanSegment& s) { return s.kind == SegmentKind::underside; }));
   }
+}
+
+// underside_view itself: from the end of the figure's spin it finds the pose for the head
+// camera, and none for a camera behind the robot, whose hold points no arm reaches.
+TEST_F(DefaultScene, AnUndersideViewIsFoundOnlyWhereTheArmReaches) {
+  const auto figure = std::find_if(plans_->begin(), plans_->end(), [](const ScenePlan& p) { return p.object == "yellow_figure"; });
+  ASSERT_NE(figure, plans_->end());
+  const ManipulationPlan& plan = figure->outcome->plan();
+  const auto segment = [&](SegmentKind kind) {
+    return *std::find_if(plan.segments.begin(), plan.segments.end(), [&](const PlanSegment& s) { return s.kind == kind; });
+  };
+  const PlanSegment& view = segment(SegmentKind::view);
+  const robot::ArmModel& arm = model_->arm(plan.arm);
+  const Eigen::Isometry3d T_base_world = figure->scene.T_world_base.inverse();
+  const Eigen::Isometry3d T_endpoint_object = robot::endpoint_pose(arm, segment(SegmentKind::approach).path.back()).inverse() *
+                                              T_base_world * figure->estimate.T_world_object;
+  const CollisionChecker carrying(planner_->collision_model(), figure->scene, nullptr, plan.arm, neutral_state(), view.rules);
+  const Eigen::Isometry3d T_base_camera = T_base_world * sim::camera_pose_in_world(*scene_, model_->head());
+  const double radius = figure->estimate.extents.maxCoeff() / 2;
+  const auto found = underside_view(carrying, view.path.back(), T_endpoint_object, T_base_camera, radius,
+                                    planner_->options().view);
+  ASSERT_TRUE(found);
+  EXPECT_LE(found->facing_deg, UndersideOptions{}.max_facing_deg);
+  EXPECT_GE(found->turn_keyframes, 1);
+  EXPECT_GT(found->path.size(), static_cast<std::size_t>(found->turn_keyframes)) << "the sweep reached some of its tilts";
+  for (const JointVector& q : found->path) EXPECT_TRUE(carrying.valid(q));
+  // The same camera turned round and moved 2 m behind the robot.
+  Eigen::Isometry3d behind = T_base_camera;
+  behind.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()) * T_base_camera.linear();
+  behind.translation() = Eigen::Vector3d(-2.0, 0.0, T_base_camera.translation().z());
+  EXPECT_FALSE(underside_view(carrying, view.path.back(), T_endpoint_object, behind, radius, planner_->options().view));
 }
 
 TEST_F(DefaultScene, UnreachableObjectGivesTypedFailure) {
