@@ -1,11 +1,11 @@
 // Manipulation planning (paper section III-B), the entry point: given an object's pose and
 // extents, the scene and the robot's current state, a timed plan for one arm - a grasp
 // (transit to the pre-grasp, straight approach, close, lift, carry in front of the head
-// camera and turn it through views of all its sides, then upside down where the arm can; if
-// asked, carry it back, put it down and let go) where the gripper fits the object and IK finds a collision-free grasp, else a poke
-// (transit to the start beside the object, straight push through it, retreat) - or a typed
-// failure. Nothing inside throws out of plan(): OMPL runs inside joint_space_planner, which
-// turns its exceptions into statuses.
+// camera and turn it through views of all its sides; if asked, turn it upside down there where
+// the arm can, and carry it back, put it down and let go) where the gripper fits the object and
+// IK finds a collision-free grasp, else a poke (transit to the start beside the object,
+// straight push through it, retreat) - or a typed failure. Nothing inside throws out of
+// plan(): OMPL runs inside joint_space_planner, which turns its exceptions into statuses.
 #pragma once
 
 #include <cstdint>

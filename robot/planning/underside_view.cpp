@@ -116,7 +116,6 @@ std::optional<UndersideView> underside_view(const CollisionChecker& carrying, co
         for (double spin = 0; spin < 360 - 1e-9 && !found; spin += o.spin_step_deg) {
           const Eigen::Matrix3d R = Eigen::AngleAxisd(spin * kDeg, u) * R0;
           const Eigen::Isometry3d target = pose_for(hold, R);
-          ++out.poses_tried;
           for (int s = 0; s < o.ik_starts && !found; ++s) {
             const JointVector start = s == 0   ? q_from
                                       : s == 1 ? robot::baxter_neutral_configuration()
@@ -126,7 +125,6 @@ std::optional<UndersideView> underside_view(const CollisionChecker& carrying, co
             ik.seed = static_cast<std::uint32_t>(rng());
             const robot::IkResult r = robot::solve_ik(arm, target, start, ik);
             if (!r.solved() || !usable(r.q, hold)) continue;
-            ++out.poses_reached;
             auto turn = turn_to(r.q, hold, R);
             if (!turn) continue;
             out.path = std::move(*turn);

@@ -3,8 +3,8 @@
 // holds it from above stays between the camera and the top half of its turn, and the arm cannot
 // tilt the object far enough at the view's hold point for its underside to face the camera: the
 // line of sight stays within 97 deg of the underside's direction (default scene's figure). Here
-// the object is turned upside down, the gripper pointing back up towards the head from beyond
-// and below the object, at whichever hold point near the view's the arm reaches: a search over
+// the object is turned upside down, the gripper pointing back towards the head from beyond the
+// object, at whichever hold point near the view's the arm reaches: a search over
 // hold points, the angle between the underside and the line of sight, and the spin about it,
 // by IK from several starts, each pose checked for collisions and for the arm's links hiding
 // the object from the camera.
@@ -27,7 +27,7 @@ struct UndersideOptions {
   // A link's origin nearer the camera than the object and within this of the sight line
   // (m, at the object's distance, plus the object's half size) hides it.
   double link_radius = 0.07;
-  int ik_starts = 4;           // per pose: the previous keyframe, neutral, then random
+  int ik_starts = 4;           // per pose: the end of the spin, neutral, then random
   // Keyframes around the pose found, tilting the underside by this either way across the line
   // of sight, so that the camera sees the underside's rim as well as its middle.
   double sweep_deg = 20;
@@ -43,7 +43,6 @@ struct UndersideView {
   int turn_keyframes = 0;  // of the path, up to and with the pose found
   Eigen::Vector3d hold_point = Eigen::Vector3d::Zero();  // base frame
   double facing_deg = 0;  // between the underside's direction and the line of sight
-  int poses_tried = 0, poses_reached = 0;  // reached: IK, no collision, in sight, not turned to
 };
 
 // `q_from`: the arm's configuration before (the end of the view); T_endpoint_object: where the

@@ -193,9 +193,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   robot.advance(0.2);
   const std::size_t index = *robot.world().find_object("yellow_figure");
   const Eigen::Isometry3d stood = robot.world().object_pose(index);
-  const auto plan_figure_grasp = [&](const GraspRequest& grasp) { return plan_figure(robot, scene, grasp); };
-
-  const PlanOutcome first = plan_figure_grasp({.put_back = true});
+  const PlanOutcome first = plan_figure(robot, scene, {.put_back = true});
   ASSERT_TRUE(first.ok()) << to_string(first.failure().reason) << ": " << first.failure().detail;
   ASSERT_EQ(first.plan().kind, PlanKind::grasp);
   ASSERT_EQ(first.plan().segments.back().kind, SegmentKind::retreat);
@@ -223,7 +221,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
       << "the fingers let go";
 
   const Eigen::Vector3d closed_along = held.T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
-  const PlanOutcome second = plan_figure_grasp({.closing_across = closed_along});
+  const PlanOutcome second = plan_figure(robot, scene, {.closing_across = closed_along});
   ASSERT_TRUE(second.ok()) << to_string(second.failure().reason) << ": " << second.failure().detail;
   const Eigen::Vector3d closes_along = held.T_world_base.linear() * second.plan().grasp->grasp.linear().col(1);
   const double across = std::acos(std::abs(closes_along.dot(closed_along))) * 180 / std::numbers::pi;
