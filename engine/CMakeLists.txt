@@ -10,6 +10,7 @@ add_library(slamm_engine STATIC
   kernel.cpp
   library_pinning.cpp
   stream.cpp
+  texel_view.cpp
   timeline.cpp
   timestamps.cpp
   transfer.cpp

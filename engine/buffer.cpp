@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <mutex>
 #include <utility>
+#include <vector>
 
 #include "engine/context.h"
 #include "engine/error.h"
+#include "engine/texel_view.h"
 
 namespace slamm::engine {
 namespace {
@@ -13,7 +16,8 @@ namespace {
 VkBufferUsageFlags usage_for(bool device_address) {
   VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
                              VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                             VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+                             VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                             VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT;
   if (device_address) usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
   return usage;
 }
@@ -33,8 +37,23 @@ std::pair<VkMemoryPropertyFlags, VkMemoryPropertyFlags> memory_flags(MemoryInten
 
 }  // namespace
 
+struct Buffer::Views {
+  struct Entry {
+    VkFormat format;
+    VkDeviceSize first, count;
+    std::unique_ptr<TexelView> view;
+  };
+  std::mutex mutex;
+  std::vector<Entry> entries;
+};
+
+Buffer::~Buffer() = default;
+Buffer::Buffer(Buffer&&) noexcept = default;
+Buffer& Buffer::operator=(Buffer&&) noexcept = default;
+
 Buffer::Buffer(Context& context, VkDeviceSize size, MemoryIntent intent, std::string name)
-    : context_(&context), size_(size), intent_(intent), name_(std::move(name)) {
+    : context_(&context), size_(size), intent_(intent), name_(std::move(name)),
+      views_(std::make_unique<Views>()) {
   const auto& info = context.info();
   if (size == 0) throw Error(fmt::format("buffer '{}': size must be positive", name_));
   const std::uint64_t cap =
@@ -87,6 +106,18 @@ std::span<std::byte> Buffer::mapped() const {
     SLAMM_VK(vkInvalidateMappedMemoryRanges(context_->device(), 1, &range), name_);
   }
   return {static_cast<std::byte*>(mapped_), static_cast<std::size_t>(size_)};
+}
+
+const TexelView& Buffer::texels(VkFormat format, VkDeviceSize first, VkDeviceSize count) const {
+  const std::lock_guard lock(views_->mutex);
+  for (const auto& e : views_->entries) {
+    if (e.format == format && e.first == first && e.count == count) return *e.view;
+  }
+  const VkDeviceSize texel = TexelView::texel_bytes(format);
+  const VkDeviceSize whole = count != 0 ? count : (texel != 0 && size_ / texel > first ? size_ / texel - first : 0);
+  auto view = std::make_unique<TexelView>(*context_, *this, format, first, whole);
+  views_->entries.push_back({format, first, count, std::move(view)});
+  return *views_->entries.back().view;
 }
 
 void Buffer::flush() const {

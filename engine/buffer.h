@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 
@@ -17,12 +18,16 @@
 namespace slamm::engine {
 
 class Context;
+class TexelView;
 
 enum class MemoryIntent { DeviceLocal, Upload, Readback };
 
 class Buffer {
  public:
   Buffer(Context& context, VkDeviceSize size, MemoryIntent intent, std::string name);
+  ~Buffer();
+  Buffer(Buffer&&) noexcept;
+  Buffer& operator=(Buffer&&) noexcept;
 
   VkBuffer handle() const noexcept { return buffer_.get(); }
   VkDeviceSize size() const noexcept { return size_; }
@@ -40,6 +45,11 @@ class Buffer {
     auto bytes = mapped();
     return {reinterpret_cast<T*>(bytes.data()), bytes.size() / sizeof(T)};
   }
+  // Texels [first, first + count) read as `format` (count 0: to the end of the buffer), made on
+  // first use and kept as long as the buffer, so that kernels can bind them as texel buffers
+  // (engine/texel_view.h). Thread-safe.
+  const TexelView& texels(VkFormat format, VkDeviceSize first = 0, VkDeviceSize count = 0) const;
+
   // Makes host writes visible to the device on non-coherent memory (a no-op on coherent).
   void flush() const;
 
@@ -53,6 +63,8 @@ class Buffer {
   bool coherent_ = true;
   void* mapped_ = nullptr;
   std::string name_;
+  struct Views;
+  std::unique_ptr<Views> views_;  // after buffer_: views are destroyed before the buffer
 };
 
 }  // namespace slamm::engine

@@ -59,6 +59,8 @@ DeviceInfo query_device_info(VkPhysicalDevice physical) {
   info.driver_version = p.driverVersion;
   info.max_storage_buffer_range = p.limits.maxStorageBufferRange;
   info.max_memory_allocation_size = maint3.maxMemoryAllocationSize;
+  info.max_texel_buffer_elements = p.limits.maxTexelBufferElements;
+  info.min_texel_buffer_offset_alignment = p.limits.minTexelBufferOffsetAlignment;
   info.max_buffer_size = p.apiVersion >= VK_API_VERSION_1_3 ? maint4.maxBufferSize : 0;
   for (int i = 0; i < 3; ++i) {
     info.max_workgroup_count[static_cast<std::size_t>(i)] = p.limits.maxComputeWorkGroupCount[i];

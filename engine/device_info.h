@@ -26,6 +26,8 @@ struct DeviceInfo {
   std::uint64_t max_storage_buffer_range = 0;
   std::uint64_t max_memory_allocation_size = 0;
   std::uint64_t max_buffer_size = 0;
+  std::uint64_t max_texel_buffer_elements = 0;
+  std::uint64_t min_texel_buffer_offset_alignment = 1;
   std::array<std::uint32_t, 3> max_workgroup_count{};
   std::array<std::uint32_t, 3> max_workgroup_size{};
   std::uint32_t max_workgroup_invocations = 0;

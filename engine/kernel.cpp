@@ -7,16 +7,18 @@
 #include "engine/error.h"
 
 namespace slamm::engine {
-namespace {
 
 VkDescriptorType descriptor_type(BindingType t) {
   switch (t) {
     case BindingType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     case BindingType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     case BindingType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case BindingType::StorageTexelBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
   }
   return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
+
+namespace {
 
 void check_desc(const Context& context, const KernelDesc& desc) {
   const auto& info = context.info();

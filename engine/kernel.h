@@ -20,7 +20,10 @@ namespace slamm::engine {
 
 class Context;
 
-enum class BindingType { StorageBuffer, StorageImage, UniformBuffer };
+// StorageTexelBuffer binds a TexelView (engine/texel_view.h).
+enum class BindingType { StorageBuffer, StorageImage, UniformBuffer, StorageTexelBuffer };
+
+VkDescriptorType descriptor_type(BindingType t);
 
 struct SpecConstant {
   std::uint32_t id;

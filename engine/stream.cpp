@@ -10,6 +10,7 @@
 #include "engine/error.h"
 #include "engine/image.h"
 #include "engine/kernel.h"
+#include "engine/texel_view.h"
 
 namespace slamm::engine {
 namespace {
@@ -36,10 +37,12 @@ void check_args(const Context& context, const Kernel& kernel, std::initializer_l
   }
   std::size_t i = 0;
   for (const auto& a : args) {
-    const bool image = bindings[i] == BindingType::StorageImage;
-    if (image != (a.image != nullptr)) {
-      throw Error(fmt::format("kernel {}: argument {} must be {}", kernel.name(), i,
-                              image ? "an image" : "a buffer"));
+    const BindingType kind = bindings[i];
+    const bool texel = kind == BindingType::StorageTexelBuffer;
+    const bool image = kind == BindingType::StorageImage;
+    const char* wanted = image ? "an image" : texel ? "a texel view" : "a buffer";
+    if (image != (a.image != nullptr) || texel != (a.texels != nullptr)) {
+      throw Error(fmt::format("kernel {}: argument {} must be {}", kernel.name(), i, wanted));
     }
     if (a.buffer) {
       const VkDeviceSize range = a.range == VK_WHOLE_SIZE ? a.buffer->size() - a.offset : a.range;
@@ -114,21 +117,22 @@ void Stream::bind(const Kernel& kernel, std::initializer_list<Arg> args, const v
   }
   std::vector<VkDescriptorBufferInfo> buffer_infos(args.size());
   std::vector<VkDescriptorImageInfo> image_infos(args.size());
+  std::vector<VkBufferView> texel_views(args.size());
   std::vector<VkWriteDescriptorSet> writes;
   std::uint32_t binding = 0;
   for (const auto& a : args) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
     w.descriptorCount = 1;
+    w.descriptorType = descriptor_type(kernel.bindings()[binding]);
     if (a.image) {
       image_infos[binding] = {VK_NULL_HANDLE, a.image->view(), VK_IMAGE_LAYOUT_GENERAL};
-      w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
       w.pImageInfo = &image_infos[binding];
+    } else if (a.texels) {
+      texel_views[binding] = a.texels->handle();
+      w.pTexelBufferView = &texel_views[binding];
     } else {
       buffer_infos[binding] = {a.buffer->handle(), a.offset, a.range};
-      w.descriptorType = kernel.bindings()[binding] == BindingType::UniformBuffer
-                             ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                             : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       w.pBufferInfo = &buffer_infos[binding];
     }
     writes.push_back(w);

@@ -28,14 +28,18 @@ class Buffer;
 class Context;
 class Image;
 class Kernel;
+class TexelView;
 
-// One descriptor argument of a dispatch: a buffer (optionally a byte range of it) or an image.
+// One descriptor argument of a dispatch: a buffer (optionally a byte range of it), an image or
+// a texel view.
 struct Arg {
   Arg(const Buffer& b, VkDeviceSize byte_offset = 0, VkDeviceSize byte_range = VK_WHOLE_SIZE)
       : buffer(&b), offset(byte_offset), range(byte_range) {}
   Arg(const Image& i) : image(&i) {}
+  Arg(const TexelView& t) : texels(&t) {}
   const Buffer* buffer = nullptr;
   const Image* image = nullptr;
+  const TexelView* texels = nullptr;
   VkDeviceSize offset = 0;
   VkDeviceSize range = VK_WHOLE_SIZE;
 };

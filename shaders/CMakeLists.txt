@@ -26,7 +26,8 @@ slamm_add_shaders(
     sim/depth_noise.comp
     test/affine.comp
     test/address_rewrite.comp
-    test/image_scale.comp)
+    test/image_scale.comp
+    test/texel_affine.comp)
 # The shared C++/GLSL structs (shaders/include/*.h) are included as "preprocess_push.h" etc.
 add_library(slamm_gpu_structs INTERFACE)
 target_include_directories(slamm_gpu_structs INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

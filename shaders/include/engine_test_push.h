@@ -6,7 +6,8 @@
 
 SLAMM_GPU_BEGIN
 
-// test/affine.comp: out[i] = scale * in[i] + offset (offset is a specialization constant).
+// test/affine.comp and test/texel_affine.comp: out[i] = scale * in[i] + offset (offset is a
+// specialization constant).
 struct AffinePush {
   float scale;
   uint count;

@@ -10,6 +10,7 @@
 #include "engine/image.h"
 #include "engine/kernel.h"
 #include "engine/stream.h"
+#include "engine/texel_view.h"
 #include "engine/transfer.h"
 #include "engine_test_push.h"
 #include "slamm_shaders/registry.h"
@@ -133,6 +134,53 @@ TEST_F(EngineGpu, BindingBeyondMaxStorageBufferRangeIsAClearError) {
   EXPECT_NO_THROW(s.dispatch(kernel, {Arg(big, 0, 1024), Arg(big, 1024, 1024)},
                              gpu::AffinePush{1.0f, 16}, Groups{1, 1, 1}));
   s.submit_and_wait();
+}
+
+TEST_F(EngineGpu, TexelViewsReadTheBuffersWordsFromTheirFirstTexel) {
+  const auto in = random_floats(100'003);
+  Buffer a(context(), in.size() * 4, MemoryIntent::DeviceLocal, "in");
+  Buffer b(context(), in.size() * 4, MemoryIntent::DeviceLocal, "out");
+  upload<float>(context(), a, in);
+  // The first texel at the smallest offset the device allows past 0.
+  const auto first = std::max<VkDeviceSize>(1, context().info().min_texel_buffer_offset_alignment / 4);
+  const std::size_t count = in.size() - first;
+  const TexelView& view = a.texels(VK_FORMAT_R32_SFLOAT, first);
+  EXPECT_EQ(view.count(), count);
+  EXPECT_EQ(&a.texels(VK_FORMAT_R32_SFLOAT, first), &view) << "the buffer keeps one view per request";
+  const Kernel kernel(context(), {&shaders::test_texel_affine,
+                                  {BindingType::StorageTexelBuffer, BindingType::StorageBuffer},
+                                  sizeof(gpu::AffinePush), {64, 1, 1}, {SpecConstant::f32(3, 0.25f)}});
+  Stream s(context());
+  s.begin();
+  s.fill(b, test::kPoison);
+  s.barrier();
+  s.dispatch(kernel, {view, b}, gpu::AffinePush{-3.0f, static_cast<gpu::uint>(count)},
+             groups_for_count(count, 64));
+  s.submit_and_wait();
+  const auto out = download<float>(context(), b, count);
+  for (std::size_t i = 0; i < count; ++i) ASSERT_FLOAT_EQ(out[i], -3.0f * in[first + i] + 0.25f) << i;
+  // A buffer where the kernel wants a texel view, or the reverse, is refused before recording.
+  s.begin();
+  EXPECT_THROW(s.dispatch(kernel, {a, b}, gpu::AffinePush{}, Groups{1, 1, 1}), Error);
+  EXPECT_THROW(s.dispatch(kernel, {view, view}, gpu::AffinePush{}, Groups{1, 1, 1}), Error);
+  s.submit_and_wait();
+}
+
+TEST_F(EngineGpu, TexelViewsOutsideTheBufferOrTheDevicesLimitsAreClearErrors) {
+  Buffer a(context(), 4096, MemoryIntent::DeviceLocal, "words");
+  EXPECT_THROW(TexelView(context(), a, VK_FORMAT_R32_UINT, 1000, 100), Error);
+  EXPECT_THROW(TexelView(context(), a, VK_FORMAT_R32_UINT, 0, 0), UnsupportedError);
+  EXPECT_THROW(TexelView(context(), a, VK_FORMAT_R8G8B8A8_UNORM, 0, 16), UnsupportedError);
+  const auto limit = context().info().max_texel_buffer_elements;
+  try {
+    TexelView(context(), a, VK_FORMAT_R32_UINT, 0, limit + 1);
+    FAIL() << "expected UnsupportedError";
+  } catch (const UnsupportedError& e) {
+    EXPECT_NE(std::string(e.what()).find("maxTexelBufferElements"), std::string::npos) << e.what();
+  }
+  if (context().info().min_texel_buffer_offset_alignment > 4) {
+    EXPECT_THROW(a.texels(VK_FORMAT_R32_UINT, 1), Error);
+  }
 }
 
 TEST_F(EngineGpu, StorageImagesRoundTripThroughAKernel) {
