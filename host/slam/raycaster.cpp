@@ -1,5 +1,6 @@
 #include "host/slam/raycaster.h"
 
+#include "engine/texel_view.h"
 #include "host/core/gpu_image.h"
 #include "slamm_shaders/registry.h"
 
@@ -21,6 +22,8 @@ std::uint64_t ray_tiles(const Intrinsics& k) {
 }
 
 constexpr std::uint32_t kPositiveInfinityBits = 0x7f800000u;
+constexpr auto kBuffer = engine::BindingType::StorageBuffer;
+constexpr auto kTexels = engine::BindingType::StorageTexelBuffer;
 
 }  // namespace
 
@@ -50,7 +53,7 @@ Raycaster::Raycaster(engine::Context& context, bool skip_empty_bricks)
                         {64, 1, 1},
                         {}}),
       kernel_(context, {&shaders::raycast_raycast,
-                        std::vector<engine::BindingType>(8, engine::BindingType::StorageBuffer),
+                        {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer, kBuffer, kTexels, kBuffer, kTexels, kTexels},
                         sizeof(gpu::TsdfViewPush),
                         {8, 8, 1},
                         {engine::SpecConstant::u32(3, skip_empty_bricks ? 1u : 0u)}}) {}
@@ -68,8 +71,9 @@ void Raycaster::record(engine::Stream& s, const TsdfVolume& volume, const Raycas
       s.barrier();
     }
     s.dispatch_2d(kernel_,
-                  {maps.depth, maps.vertex, maps.normal, maps.rgba, maps.intensity, maps.gray, volume.brick_flags(),
-                   maps.ray_ranges},
+                  {maps.depth, maps.vertex, maps.normal, maps.rgba, maps.intensity, maps.gray,
+                   volume.brick_flags().texels(VK_FORMAT_R32_UINT), maps.ray_ranges, volume.tsdf_words(),
+                   volume.colour_words()},
                   push,
                   static_cast<std::uint32_t>(maps.intrinsics.width),
                   static_cast<std::uint32_t>(maps.intrinsics.height));

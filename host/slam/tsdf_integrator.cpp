@@ -1,5 +1,6 @@
 #include "host/slam/tsdf_integrator.h"
 
+#include "engine/texel_view.h"
 #include "host/core/pixel_window.h"
 #include "slamm_shaders/registry.h"
 
@@ -9,6 +10,7 @@ namespace {
 using engine::BindingType;
 
 constexpr auto kBuffer = BindingType::StorageBuffer;
+constexpr auto kTexels = BindingType::StorageTexelBuffer;
 
 std::uint64_t tile_count(const Intrinsics& k) {
   const auto tx = static_cast<std::uint64_t>((k.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
@@ -24,7 +26,7 @@ TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intri
       tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
-      integrate_(context, {&shaders::fusion_integrate, {kBuffer, kBuffer, kBuffer, kBuffer, kBuffer, kBuffer},
+      integrate_(context, {&shaders::fusion_integrate, {kTexels, kTexels, kTexels, kBuffer, kTexels, kBuffer, kTexels, kTexels},
                            sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
@@ -54,8 +56,11 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
     s.barrier();
   });
   s.time("integrate", [&] {
-    s.dispatch_indirect(integrate_, {depth, rgba, pixel_mask, list, normal, volume.brick_flags()}, push,
-                        list, 4);
+    s.dispatch_indirect(integrate_,
+                        {depth.texels(VK_FORMAT_R32_SFLOAT), rgba.texels(VK_FORMAT_R32_UINT),
+                         pixel_mask.texels(VK_FORMAT_R32_UINT), list, normal.texels(VK_FORMAT_R32G32B32A32_SFLOAT),
+                         volume.brick_flags(), volume.tsdf_words(), volume.colour_words()},
+                        push, list, 4);
     s.barrier();
   });
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/error.h"
+#include "engine/texel_view.h"
 #include "engine/transfer.h"
 
 namespace slamm {
@@ -65,7 +66,12 @@ TsdfVolume::TsdfVolume(engine::Context& context, const TsdfVolumeConfig& config)
       brick_list_(context, (static_cast<std::uint64_t>(bricks()) + 4) * 4, engine::MemoryIntent::DeviceLocal,
                   "tsdf brick list"),
       brick_flags_(context, (static_cast<std::uint64_t>(bricks()) + regions()) * 4, engine::MemoryIntent::DeviceLocal,
-                   "tsdf brick flags") {}
+                   "tsdf brick flags") {
+  const auto n = static_cast<VkDeviceSize>(config_.resolution);
+  const VkDeviceSize words = n * n * n;
+  tsdf_words_ = &voxels_.texels(VK_FORMAT_R32_UINT, 0, words);
+  colour_words_ = &voxels_.texels(VK_FORMAT_R32_UINT, words, words);
+}
 
 void TsdfVolume::clear(engine::Stream& stream) const {
   stream.fill(voxels_, 0u);

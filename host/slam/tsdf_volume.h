@@ -49,6 +49,10 @@ class TsdfVolume {
     return r * r * r;
   }
   const engine::Buffer& voxels() const noexcept { return voxels_; }
+  // The voxels' tsdf words and colour words (tsdf_voxel.glsl) as texel buffers, for kernels
+  // that read them (a texel load is cheaper than a device-address load on lavapipe).
+  const engine::TexelView& tsdf_words() const noexcept { return *tsdf_words_; }
+  const engine::TexelView& colour_words() const noexcept { return *colour_words_; }
   const engine::Buffer& brick_list() const noexcept { return brick_list_; }
   // One uint per brick: 1 when it holds a surface (an observed voxel with tsdf < 1). Fusion
   // keeps it up to date for the bricks it touches; ray casting skips bricks at 0. Then one uint
@@ -68,6 +72,8 @@ class TsdfVolume {
  private:
   TsdfVolumeConfig config_;
   engine::Buffer voxels_;
+  const engine::TexelView* tsdf_words_ = nullptr;    // views kept by voxels_
+  const engine::TexelView* colour_words_ = nullptr;
   engine::Buffer brick_list_;  // [count, gx, gy, gz, brick ids...]
   engine::Buffer brick_flags_;
 };

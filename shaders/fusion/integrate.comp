@@ -30,24 +30,32 @@
 #include "tsdf_voxel.glsl"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
-layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
-layout(std430, binding = 1) readonly buffer Colour { uint rgba[]; };
-layout(std430, binding = 2) readonly buffer Mask { uint mask[]; };
+// The per-pixel inputs and the voxels are read as texel buffers: on lavapipe a texel load is one
+// gather for the eight lanes of a SIMD register, where a buffer load is a loop over them.
+layout(binding = 0, r32f) uniform readonly imageBuffer depth_texels;
+layout(binding = 1, r32ui) uniform readonly uimageBuffer rgba_texels;
+layout(binding = 2, r32ui) uniform readonly uimageBuffer mask_texels;
 layout(std430, binding = 3) readonly buffer List { uint list[]; };
-layout(std430, binding = 4) readonly buffer Normal { vec4 normal[]; };
+layout(binding = 4, rgba32f) uniform readonly imageBuffer normal_texels;
 // Brick flags, then region flags (TsdfVolume): cull_bricks cleared the kept bricks' flags, and
 // every voxel that holds a surface after this frame (observed, tsdf < 1) sets its brick's and
 // region's. Doing it here, rather than in a pass of its own with a workgroup reduction, saves
 // a dispatch over the kept bricks and two barriers, which on lavapipe cost a third as much as
 // the fusion itself.
 layout(std430, binding = 5) buffer Flags { uint flags[]; };
+// The volume's tsdf words and colour words (tsdf_voxel.glsl), read here; written through the
+// device address.
+layout(binding = 6, r32ui) uniform readonly uimageBuffer tsdf_texels;
+layout(binding = 7, r32ui) uniform readonly uimageBuffer colour_texels;
+
+float depth_px(uint i) { return imageLoad(depth_texels, int(i)).x; }
 
 // Depth at sub-pixel uv (pixel centres at integer coordinates), see the header comment.
 float depth_at(vec2 uv, float nearest) {
   const ivec2 b = ivec2(floor(uv));
   if (b.x < 0 || b.y < 0 || b.x + 1 >= int(p.image_size.x) || b.y + 1 >= int(p.image_size.y)) return nearest;
   const uint i = uint(b.y) * p.image_size.x + uint(b.x);
-  const vec4 d = vec4(depth[i], depth[i + 1], depth[i + p.image_size.x], depth[i + p.image_size.x + 1]);
+  const vec4 d = vec4(depth_px(i), depth_px(i + 1), depth_px(i + p.image_size.x), depth_px(i + p.image_size.x + 1));
   const float lo = min(min(d.x, d.y), min(d.z, d.w)), hi = max(max(d.x, d.y), max(d.z, d.w));
   if (lo <= 0.0 || hi - lo >= p.truncation) return nearest;
   const vec2 f = uv - vec2(b);
@@ -64,12 +72,12 @@ uvec2 fused(ivec3 c, uvec2 voxel, bool fuses_free_space) {
   const int py = int(floor(uv.y + 0.5));
   if (px < 0 || py < 0 || px >= int(p.image_size.x) || py >= int(p.image_size.y)) return voxel;
   const uint pixel = uint(py) * p.image_size.x + uint(px);
-  if (depth[pixel] <= 0.0) return voxel;
-  const uint m = (p.flags & 1u) != 0u ? mask[pixel] : 1u;
+  const float nearest = depth_px(pixel);
+  if (nearest <= 0.0) return voxel;
+  const uint m = (p.flags & 1u) != 0u ? imageLoad(mask_texels, int(pixel)).x : 1u;
   if (m == 0u) return voxel;
   const bool forget = (p.flags & 2u) != 0u && m == 2u;
-  const float nearest = depth[pixel];
-  const vec4 n = normal[pixel];
+  const vec4 n = imageLoad(normal_texels, int(pixel));
   const float along_normal = n.w > 0.0 ? max(abs(dot(n.xyz, pc / pc.z)), SLAMM_MIN_SDF_COS) : 1.0;
   // depth_at stays within mu of the nearest pixel's depth (it blends only pixels that agree
   // within mu). Where even that bound leaves the voxel a band in front of the surface it is free
@@ -102,7 +110,7 @@ uvec2 fused(ivec3 c, uvec2 voxel, bool fuses_free_space) {
     }
     const vec4 old = unpackUnorm4x8(voxel.y);
     const float cw = forget ? 0.0 : round(old.w * 255.0);
-    const vec3 colour = (old.rgb * cw + unpackUnorm4x8(rgba[colour_pixel]).rgb) / (cw + 1.0);
+    const vec3 colour = (old.rgb * cw + unpackUnorm4x8(imageLoad(rgba_texels, int(colour_pixel)).x).rgb) / (cw + 1.0);
     voxel.y = packUnorm4x8(vec4(colour, min(cw + 1.0, 255.0) / 255.0));
   }
   return voxel;
@@ -126,7 +134,7 @@ void main() {
   const ivec3 c = ivec3(brick * SLAMM_BRICK + gl_LocalInvocationID);
   Voxels volume = Voxels(p.voxels);
   const uint index = voxel_index(c, p.n);
-  const uvec2 before = voxel_load(volume, index, p.n);
+  const uvec2 before = uvec2(imageLoad(tsdf_texels, int(index)).x, imageLoad(colour_texels, int(index)).x);
   const uvec2 after = fused(c, before, (entry & SLAMM_BRICK_FUSES_FREE_SPACE) != 0u);
   if (after.x != before.x) volume.v[index] = after.x;
   if (after.y != before.y) volume.v[colour_word(index, p.n)] = after.y;

@@ -12,6 +12,7 @@
 // rays that meet no surface brick stop at once.
 #extension GL_GOOGLE_include_directive : require
 #include "slamm_workgroup.glsl"
+#define SLAMM_TSDF_TEXELS_BINDING 8
 #include "tsdf_sample.glsl"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
@@ -21,7 +22,7 @@ layout(std430, binding = 2) writeonly buffer Normal { vec4 normal[]; };
 layout(std430, binding = 3) writeonly buffer Colour { uint rgba[]; };
 layout(std430, binding = 4) writeonly buffer Intensity { float intensity[]; };
 layout(std430, binding = 5) writeonly buffer Gray { float gray[]; };
-layout(std430, binding = 6) readonly buffer Flags { uint flags[]; };
+layout(binding = 6, r32ui) uniform readonly uimageBuffer flag_texels;  // TsdfVolume::brick_flags()
 layout(std430, binding = 7) readonly buffer Ranges { uint ranges[]; };
 layout(constant_id = 3) const bool kSkipEmptyBricks = true;
 
@@ -67,7 +68,6 @@ void main() {
     write_miss(i);
     return;
   }
-  Voxels volume = Voxels(p.voxels);
   const float per_voxel = 1.0 / length(dir);  // t per voxel of travel
   const float mu_voxels = p.truncation / p.voxel_size;
   float t_prev = t;
@@ -95,10 +95,10 @@ void main() {
         const uvec3 r = b / SLAMM_REGION_BRICKS;
         float box = 0.0;
         vec3 lo;
-        if (flags[region_flags + (r.z * regions + r.y) * regions + r.x] == 0u) {
+        if (imageLoad(flag_texels, int(region_flags + (r.z * regions + r.y) * regions + r.x)).x == 0u) {
           box = float(SLAMM_REGION_BRICKS * SLAMM_BRICK);
           lo = vec3(r) * box;
-        } else if (flags[(b.z * bricks + b.y) * bricks + b.x] == 0u) {
+        } else if (imageLoad(flag_texels, int((b.z * bricks + b.y) * bricks + b.x)).x == 0u) {
           box = float(SLAMM_BRICK);
           lo = vec3(b) * box;
         }
@@ -113,13 +113,13 @@ void main() {
           continue;
         }
       }
-      coarse = tsdf_nearest(volume, pos, p.n);
+      coarse = tsdf_nearest(pos, p.n);
       if (coarse < 1.0) break;  // in the band: the outer loop samples here
       have_prev = false;
       t += max(1.0, 0.8 * mu_voxels) * per_voxel;  // the step below with coarse = 1
     }
     if (t >= t_end) break;
-    const vec2 s = tsdf_trilinear(volume, pos, p.n);
+    const vec2 s = tsdf_trilinear(pos, p.n);
     if (s.y > 0.0) {
       if (have_prev && f_prev > 0.0 && s.x < 0.0) {
         t_hit = t_prev + (t - t_prev) * f_prev / (f_prev - s.x);
@@ -146,7 +146,7 @@ void main() {
   }
   const vec3 hit = origin + t_hit * dir;
   vec3 colour;
-  const vec3 gradient = tsdf_gradient(volume, hit, p.n, colour);
+  const vec3 gradient = tsdf_gradient(hit, p.n, colour);
   const float g = length(gradient);
   if (g <= 0.0) {
     write_miss(i);
