@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/texel_view.h"
 #include "slamm_shaders/registry.h"
 
 namespace slamm {
@@ -14,6 +15,8 @@ namespace {
 
 // 128 invocations per workgroup, each taking about 16 pixels (strided) of the level.
 constexpr std::uint32_t kLocal = 128, kPixelsPerInvocation = 16;
+constexpr auto kTexels = engine::BindingType::StorageTexelBuffer;
+constexpr VkFormat kVec4 = VK_FORMAT_R32G32B32A32_SFLOAT, kFloat = VK_FORMAT_R32_SFLOAT;
 
 std::uint32_t groups(const Intrinsics& k) {
   const auto pixels = static_cast<std::uint64_t>(k.width) * static_cast<std::uint64_t>(k.height);
@@ -30,7 +33,7 @@ IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const
                       {kLocal, 1, 1},
                       {}}),
       kernel_(context, {&shaders::tracking_icp_reduce,
-                        std::vector<engine::BindingType>(7, engine::BindingType::StorageBuffer),
+                        {kTexels, kTexels, kTexels, kTexels, kTexels, kTexels, engine::BindingType::StorageBuffer},
                         sizeof(gpu::IcpPush),
                         {kLocal, 1, 1},
                         {}}),
@@ -56,7 +59,9 @@ IcpSystem IcpTracker::reduce(engine::Stream& s, const TrackingLevel& live, const
       s.dispatch(mark_, {*ref.vertex, *ref.intensity, marked_}, push, engine::groups_for_count(pixels, kLocal));
       s.barrier();
     }
-    s.dispatch(kernel_, {*live.vertex, *live.normal, *live.intensity, *ref.vertex, *ref.normal, marked_, partials_},
+    s.dispatch(kernel_,
+               {live.vertex->texels(kVec4), live.normal->texels(kVec4), live.intensity->texels(kFloat),
+                ref.vertex->texels(kVec4), ref.normal->texels(kVec4), marked_.texels(kFloat), partials_},
                push, engine::Groups{groups(k), 1, 1});
     s.barrier();
     s.copy(partials_, readback_, bytes);

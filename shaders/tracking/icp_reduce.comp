@@ -15,17 +15,21 @@
 #include "tsdf_voxel.glsl"
 
 layout(push_constant) uniform PushBlock { IcpPush p; };
-layout(std430, binding = 0) readonly buffer LiveVertex { vec4 live_vertex[]; };
-layout(std430, binding = 1) readonly buffer LiveNormal { vec4 live_normal[]; };
-layout(std430, binding = 2) readonly buffer LiveIntensity { float live_intensity[]; };
-layout(std430, binding = 3) readonly buffer RefVertex { vec4 ref_vertex[]; };
-layout(std430, binding = 4) readonly buffer RefNormal { vec4 ref_normal[]; };
+// The maps are read as texel buffers: on lavapipe a texel load is one gather for the eight
+// lanes of a SIMD register, where a buffer load is a loop over them.
+layout(binding = 0, rgba32f) uniform readonly imageBuffer live_vertex;
+layout(binding = 1, rgba32f) uniform readonly imageBuffer live_normal;
+layout(binding = 2, r32f) uniform readonly imageBuffer live_intensity;
+layout(binding = 3, rgba32f) uniform readonly imageBuffer ref_vertex;
+layout(binding = 4, rgba32f) uniform readonly imageBuffer ref_normal;
 // The reference intensity with -1 where the reference holds no surface (icp_mark_reference.comp).
-layout(std430, binding = 5) readonly buffer RefIntensity { float ref_intensity[]; };
+layout(binding = 5, r32f) uniform readonly imageBuffer ref_intensity_texels;
 layout(std430, binding = 6) writeonly buffer Partials { float partials[]; };
 
 // Workgroups are at most 256 invocations (the host uses 16 x 8).
 shared float sums[SLAMM_ICP_TERMS][256];
+
+float ref_intensity(uint i) { return imageLoad(ref_intensity_texels, int(i)).x; }
 
 float huber_weight(float r) {
   const float a = abs(r);
@@ -46,10 +50,10 @@ bool sample_ref_cross(vec2 uv, out float centre, out vec2 difference) {
   const uint w = p.size.x;
   // Row starts: (x, y-1), (x-1, y), (x-1, y+1), (x, y+2) for the pixel b = (x, y).
   const uint r0 = uint(b.y - 1) * w + uint(b.x), r1 = r0 + w - 1u, r2 = r1 + w, r3 = r2 + w + 1u;
-  const vec2 top = vec2(ref_intensity[r0], ref_intensity[r0 + 1u]);
-  const vec4 upper = vec4(ref_intensity[r1], ref_intensity[r1 + 1u], ref_intensity[r1 + 2u], ref_intensity[r1 + 3u]);
-  const vec4 lower = vec4(ref_intensity[r2], ref_intensity[r2 + 1u], ref_intensity[r2 + 2u], ref_intensity[r2 + 3u]);
-  const vec2 bottom = vec2(ref_intensity[r3], ref_intensity[r3 + 1u]);
+  const vec2 top = vec2(ref_intensity(r0), ref_intensity(r0 + 1u));
+  const vec4 upper = vec4(ref_intensity(r1), ref_intensity(r1 + 1u), ref_intensity(r1 + 2u), ref_intensity(r1 + 3u));
+  const vec4 lower = vec4(ref_intensity(r2), ref_intensity(r2 + 1u), ref_intensity(r2 + 2u), ref_intensity(r2 + 3u));
+  const vec2 bottom = vec2(ref_intensity(r3), ref_intensity(r3 + 1u));
   if (any(lessThan(upper, vec4(0.0))) || any(lessThan(lower, vec4(0.0))) ||
       any(lessThan(vec4(top, bottom), vec4(0.0)))) {
     return false;
@@ -87,8 +91,8 @@ void main() {
 
   const uint stride = gl_NumWorkGroups.x * kLocalX;
   for (uint i = gl_GlobalInvocationID.x; i < p.size.x * p.size.y; i += stride) {
-    const vec4 pl = live_vertex[i];
-    const vec4 nl = live_normal[i];
+    const vec4 pl = imageLoad(live_vertex, int(i));
+    const vec4 nl = imageLoad(live_normal, int(i));
     if (pl.w > 0.0 && nl.w > 0.0) {
       const vec3 q = transform_point(p.ref_from_live, pl.xyz);
       if (q.z > 0.0) {
@@ -96,8 +100,8 @@ void main() {
         const ivec2 ur = ivec2(floor(uv + 0.5));
         if (ur.x >= 0 && ur.y >= 0 && ur.x < int(p.size.x) && ur.y < int(p.size.y)) {
           const uint ri = uint(ur.y) * p.size.x + uint(ur.x);
-          const vec4 pr = ref_vertex[ri];
-          const vec4 nr = ref_normal[ri];
+          const vec4 pr = imageLoad(ref_vertex, int(ri));
+          const vec4 nr = imageLoad(ref_normal, int(ri));
           const vec3 nq = rotate_vector(p.ref_from_live, nl.xyz);
           if (pr.w > 0.0 && nr.w > 0.0 && distance(q, pr.xyz) < p.max_distance &&
               dot(nq, nr.xyz) >= p.min_normal_cos) {
@@ -109,7 +113,7 @@ void main() {
             float i0;
             vec2 difference;
             if (p.photometric_scale > 0.0 && sample_ref_cross(uv, i0, difference)) {
-              const float rp = p.photometric_scale * (i0 - live_intensity[i]);
+              const float rp = p.photometric_scale * (i0 - imageLoad(live_intensity, int(i)).x);
               const vec2 grad = 0.5 * p.photometric_scale * difference;
               const float iz = 1.0 / q.z;
               const vec3 g = vec3(grad.x * p.intrinsics.x * iz, grad.y * p.intrinsics.y * iz,
