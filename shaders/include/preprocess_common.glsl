@@ -1,4 +1,5 @@
 // Declarations shared by the preprocess shaders: workgroup size, push constants, pixel guard.
+// The shaders read their input maps as texel buffers (engine/texel_view.h says why).
 #ifndef SLAMM_PREPROCESS_COMMON_GLSL
 #define SLAMM_PREPROCESS_COMMON_GLSL
 

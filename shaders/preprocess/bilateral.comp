@@ -9,7 +9,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
-layout(std430, binding = 0) readonly buffer In { float src[]; };
+layout(binding = 0, r32f) uniform readonly imageBuffer src_texels;
+float src(uint i) { return imageLoad(src_texels, int(i)).x; }
 layout(std430, binding = 1) writeonly buffer Out { float dst[]; };
 
 const int kRun = int(SLAMM_BILATERAL_RUN);
@@ -22,7 +23,7 @@ void main() {
   const int run = min(kRun, size.x - first.x);  // pixels of this run inside the image
   float centre[kRun], sum[kRun], weight[kRun];
   for (int j = 0; j < kRun; ++j) {
-    centre[j] = j < run ? src[row + uint(first.x + j)] : 0.0;
+    centre[j] = j < run ? src(row + uint(first.x + j)) : 0.0;
     sum[j] = 0.0;
     weight[j] = 0.0;
   }
@@ -40,7 +41,7 @@ void main() {
   const int x_lo = max(first.x - p.radius, 0), x_hi = min(first.x + run - 1 + p.radius, size.x - 1);
   for (int y = y_lo; y <= y_hi; ++y) {
     for (int x = x_lo; x <= x_hi; ++x) {
-      const float d = src[uint(y) * p.size.x + uint(x)];
+      const float d = src(uint(y) * p.size.x + uint(x));
       if (d <= 0.0) continue;
       for (int j = 0; j < kRun; ++j) {
         const vec2 dp = vec2(x - (first.x + j), y - first.y);

@@ -4,14 +4,14 @@
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
-layout(std430, binding = 0) readonly buffer Raw { uint raw[]; };
+layout(binding = 0, r32ui) uniform readonly uimageBuffer raw;
 layout(std430, binding = 1) writeonly buffer Depth { float depth[]; };
 
 void main() {
   ivec2 pixel;
   uint i;
   if (!slamm_pixel(pixel, i)) return;
-  const uint value = (raw[i >> 1] >> ((i & 1u) * 16u)) & 0xffffu;
+  const uint value = (imageLoad(raw, int(i >> 1)).x >> ((i & 1u) * 16u)) & 0xffffu;
   const float d = float(value) * p.depth_scale;
   depth[i] = (value == 0u || d < p.min_depth || d > p.max_depth) ? 0.0 : d;
 }

@@ -10,7 +10,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
-layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
+layout(binding = 0, r32f) uniform readonly imageBuffer depth_texels;
+float depth(uint i) { return imageLoad(depth_texels, int(i)).x; }
 layout(std430, binding = 1) writeonly buffer Normal { vec4 normal[]; };
 
 void main() {
@@ -23,11 +24,11 @@ void main() {
     normal[i] = vec4(0.0);
     return;
   }
-  const vec4 c = slamm_vertex(pixel, depth[i]);
-  const vec4 l = slamm_vertex(pixel + ivec2(-1, 0), depth[i - 1u]);
-  const vec4 r = slamm_vertex(pixel + ivec2(1, 0), depth[i + 1u]);
-  const vec4 u = slamm_vertex(pixel + ivec2(0, -1), depth[i - w]);
-  const vec4 d = slamm_vertex(pixel + ivec2(0, 1), depth[i + w]);
+  const vec4 c = slamm_vertex(pixel, depth(i));
+  const vec4 l = slamm_vertex(pixel + ivec2(-1, 0), depth(i - 1u));
+  const vec4 r = slamm_vertex(pixel + ivec2(1, 0), depth(i + 1u));
+  const vec4 u = slamm_vertex(pixel + ivec2(0, -1), depth(i - w));
+  const vec4 d = slamm_vertex(pixel + ivec2(0, 1), depth(i + w));
   const float limit = p.normal_jump_ratio * c.z;
   const bool valid = c.w > 0.0 && l.w > 0.0 && r.w > 0.0 && u.w > 0.0 && d.w > 0.0 &&
                      abs(l.z - c.z) <= limit && abs(r.z - c.z) <= limit &&

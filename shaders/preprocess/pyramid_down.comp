@@ -5,8 +5,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
-layout(std430, binding = 0) readonly buffer FineDepth { float fine_depth[]; };
-layout(std430, binding = 1) readonly buffer FineIntensity { float fine_intensity[]; };
+layout(binding = 0, r32f) uniform readonly imageBuffer fine_depth;
+layout(binding = 1, r32f) uniform readonly imageBuffer fine_intensity;
 layout(std430, binding = 2) writeonly buffer CoarseDepth { float coarse_depth[]; };
 layout(std430, binding = 3) writeonly buffer CoarseIntensity { float coarse_intensity[]; };
 
@@ -21,14 +21,14 @@ void main() {
   float nearest = 0.0;
   float intensity = 0.0;
   for (int k = 0; k < 4; ++k) {
-    const float d = fine_depth[child[k]];
+    const float d = imageLoad(fine_depth, int(child[k])).x;
     if (d > 0.0 && (nearest == 0.0 || d < nearest)) nearest = d;
-    intensity += fine_intensity[child[k]];
+    intensity += imageLoad(fine_intensity, int(child[k])).x;
   }
   float sum = 0.0;
   float count = 0.0;
   for (int k = 0; k < 4; ++k) {
-    const float d = fine_depth[child[k]];
+    const float d = imageLoad(fine_depth, int(child[k])).x;
     if (d > 0.0 && d - nearest <= p.depth_jump) {
       sum += d;
       count += 1.0;

@@ -4,12 +4,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "preprocess_common.glsl"
 
-layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
+layout(binding = 0, r32f) uniform readonly imageBuffer depth;
 layout(std430, binding = 1) writeonly buffer Vertex { vec4 vertex[]; };
 
 void main() {
   ivec2 pixel;
   uint i;
   if (!slamm_pixel(pixel, i)) return;
-  vertex[i] = slamm_vertex(pixel, depth[i]);
+  vertex[i] = slamm_vertex(pixel, imageLoad(depth, int(i)).x);
 }
