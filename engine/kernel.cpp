@@ -18,6 +18,12 @@ VkDescriptorType descriptor_type(BindingType t) {
   return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
+std::vector<BindingType> texel_inputs(std::size_t inputs, std::size_t outputs) {
+  std::vector<BindingType> bindings(inputs, BindingType::StorageTexelBuffer);
+  bindings.resize(inputs + outputs, BindingType::StorageBuffer);
+  return bindings;
+}
+
 namespace {
 
 void check_desc(const Context& context, const KernelDesc& desc) {

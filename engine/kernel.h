@@ -25,6 +25,10 @@ enum class BindingType { StorageBuffer, StorageImage, UniformBuffer, StorageTexe
 
 VkDescriptorType descriptor_type(BindingType t);
 
+// The bindings of a kernel that reads `inputs` texel buffers, then writes `outputs` storage
+// buffers (most map-to-map kernels; engine/texel_view.h says why inputs are texel buffers).
+std::vector<BindingType> texel_inputs(std::size_t inputs, std::size_t outputs);
+
 struct SpecConstant {
   std::uint32_t id;
   std::uint32_t bits;  // the 32-bit value (bool: 0/1; float: its bit pattern)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/texel_view.h"
 #include "host/core/gpu_image.h"
 #include "host/sim/head_camera.h"
 #include "host/sim/sim_primitives.h"
@@ -55,7 +56,7 @@ SceneRenderer::SceneRenderer(engine::Context& context, sim::Scene scene, robot::
                       {}}),
       noise_kernel_(context,
                     {&shaders::sim_depth_noise,
-                     std::vector<engine::BindingType>(4, engine::BindingType::StorageBuffer),
+                     engine::texel_inputs(2, 2),
                      sizeof(gpu::SimNoisePush),
                      {64, 1, 1},
                      {}}),
@@ -108,7 +109,7 @@ void SceneRenderer::record(engine::Stream& s) const {
   });
   s.time("sim noise", [&] {
     const std::uint64_t pairs = (pixel_count(intrinsics_) + 1) / 2;
-    s.dispatch(noise_kernel_, {depth_ideal_, cos_view_, depth_, depth_mm_}, noise_push_,
+    s.dispatch(noise_kernel_, {depth_ideal_.texels(VK_FORMAT_R32_SFLOAT), cos_view_.texels(VK_FORMAT_R32_SFLOAT), depth_, depth_mm_}, noise_push_,
                engine::groups_for_count(pairs, noise_kernel_.local_size()[0]));
     s.barrier();
   });

@@ -28,7 +28,7 @@ std::uint32_t groups(const Intrinsics& k) {
 IcpTracker::IcpTracker(engine::Context& context, const Intrinsics& level0, const IcpParams& params)
     : params_(params),
       mark_(context, {&shaders::tracking_icp_mark_reference,
-                      std::vector<engine::BindingType>(3, engine::BindingType::StorageBuffer),
+                      engine::texel_inputs(2, 1),
                       sizeof(gpu::IcpPush),
                       {kLocal, 1, 1},
                       {}}),
@@ -56,7 +56,7 @@ IcpSystem IcpTracker::reduce(engine::Stream& s, const TrackingLevel& live, const
   s.begin();
   s.time("track", [&] {
     if (mark) {
-      s.dispatch(mark_, {*ref.vertex, *ref.intensity, marked_}, push, engine::groups_for_count(pixels, kLocal));
+      s.dispatch(mark_, {ref.vertex->texels(kVec4), ref.intensity->texels(kFloat), marked_}, push, engine::groups_for_count(pixels, kLocal));
       s.barrier();
     }
     s.dispatch(kernel_,

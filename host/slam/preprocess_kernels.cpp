@@ -6,17 +6,11 @@
 namespace slamm {
 namespace {
 
-using engine::BindingType;
-
 constexpr VkFormat kFloat = VK_FORMAT_R32_SFLOAT, kWord = VK_FORMAT_R32_UINT;
 
 // 16x8 = 128 invocations: a multiple of every subgroup size in use (8 on lavapipe, 32 on NVIDIA).
-// The kernels read `inputs` texel buffers (engine/texel_view.h says why), then write `outputs`
-// storage buffers.
 engine::KernelDesc desc(const engine::SpirvCode& code, std::size_t inputs, std::size_t outputs) {
-  std::vector<BindingType> bindings(inputs, BindingType::StorageTexelBuffer);
-  bindings.resize(inputs + outputs, BindingType::StorageBuffer);
-  return {&code, std::move(bindings), sizeof(gpu::PreprocessPush), {16, 8, 1}, {}};
+  return {&code, engine::texel_inputs(inputs, outputs), sizeof(gpu::PreprocessPush), {16, 8, 1}, {}};
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ std::uint64_t tile_count(const Intrinsics& k) {
 TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
     : capacity_(intrinsics),
       intrinsics_(intrinsics),
-      tiles_(context, {&shaders::fusion_depth_tiles, {kBuffer, kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
+      tiles_(context, {&shaders::fusion_depth_tiles, {kTexels, kTexels, kBuffer, kTexels}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       integrate_(context, {&shaders::fusion_integrate, {kTexels, kTexels, kTexels, kBuffer, kTexels, kBuffer, kTexels, kTexels},
@@ -44,10 +44,13 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   const auto& list = volume.brick_list();
   // Without a mask any buffer may stand in for it: neither shader reads it (flags bit 0).
   const engine::Buffer& pixel_mask = mask ? *mask : depth;
+  const engine::TexelView& depth_texels = depth.texels(VK_FORMAT_R32_SFLOAT);
+  const engine::TexelView& normal_texels = normal.texels(VK_FORMAT_R32G32B32A32_SFLOAT);
+  const engine::TexelView& mask_texels = pixel_mask.texels(VK_FORMAT_R32_UINT);
   s.time("integrate_cull", [&] {
     const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
     const auto tiles_y = static_cast<std::uint32_t>((intrinsics_.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
-    s.dispatch_2d(tiles_, {depth, normal, tile_buffer_, pixel_mask}, push, tiles_x, tiles_y);
+    s.dispatch_2d(tiles_, {depth_texels, normal_texels, tile_buffer_, mask_texels}, push, tiles_x, tiles_y);
     s.fill(list, 0u, 0, 16);
     s.barrier();
     s.dispatch(cull_, {tile_buffer_, list, volume.brick_flags()}, push, engine::groups_for_count(volume.bricks(), 64));
@@ -57,8 +60,7 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   });
   s.time("integrate", [&] {
     s.dispatch_indirect(integrate_,
-                        {depth.texels(VK_FORMAT_R32_SFLOAT), rgba.texels(VK_FORMAT_R32_UINT),
-                         pixel_mask.texels(VK_FORMAT_R32_UINT), list, normal.texels(VK_FORMAT_R32G32B32A32_SFLOAT),
+                        {depth_texels, rgba.texels(VK_FORMAT_R32_UINT), mask_texels, list, normal_texels,
                          volume.brick_flags(), volume.tsdf_words(), volume.colour_words()},
                         push, list, 4);
     s.barrier();

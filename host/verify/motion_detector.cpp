@@ -3,12 +3,12 @@
 #include <stdexcept>
 
 #include "host/core/gpu_image.h"
+#include "engine/texel_view.h"
 #include "slamm_shaders/registry.h"
 
 namespace slamm {
 namespace {
 
-using engine::BindingType;
 
 std::uint64_t pixels(const Intrinsics& k) {
   return static_cast<std::uint64_t>(k.width) * static_cast<std::uint64_t>(k.height);
@@ -20,7 +20,7 @@ MotionDetector::MotionDetector(engine::Context& context, const Intrinsics& intri
     : context_(&context),
       intrinsics_(intrinsics),
       params_(params),
-      kernel_(context, {&shaders::verify_motion_diff, std::vector<BindingType>(6, BindingType::StorageBuffer),
+      kernel_(context, {&shaders::verify_motion_diff, engine::texel_inputs(5, 1),
                         sizeof(gpu::MotionPush), {16, 8, 1}, {}}),
       codes_(context, pixels(intrinsics) * sizeof(std::uint32_t), engine::MemoryIntent::DeviceLocal, "motion codes") {}
 
@@ -32,8 +32,10 @@ void MotionDetector::record(engine::Stream& s, const RaycastMaps& virtual_view, 
   const gpu::MotionPush push = motion_push(params_, intrinsics_.width, intrinsics_.height, exclude != nullptr);
   // Without an exclusion mask any buffer may stand in for it: the shader does not read it.
   s.time("motion", [&] {
-    s.dispatch_2d(kernel_, {virtual_view.depth, virtual_view.intensity, live_depth, live_intensity,
-                            exclude ? *exclude : live_depth, codes_},
+    constexpr VkFormat kFloat = VK_FORMAT_R32_SFLOAT;
+    s.dispatch_2d(kernel_,
+                  {virtual_view.depth.texels(kFloat), virtual_view.intensity.texels(kFloat), live_depth.texels(kFloat),
+                   live_intensity.texels(kFloat), (exclude ? *exclude : live_depth).texels(VK_FORMAT_R32_UINT), codes_},
                   push, push.size.x, push.size.y);
     s.barrier();
   });

@@ -17,10 +17,11 @@
 #include "tsdf_push.h"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
-layout(std430, binding = 0) readonly buffer Depth { float depth[]; };
-layout(std430, binding = 1) readonly buffer Normal { vec4 normal[]; };
+// Inputs are texel buffers (engine/texel_view.h says why).
+layout(binding = 0, r32f) uniform readonly imageBuffer depth;
+layout(binding = 1, rgba32f) uniform readonly imageBuffer normal;
 layout(std430, binding = 2) writeonly buffer Tiles { vec4 tiles[]; };
-layout(std430, binding = 3) readonly buffer Mask { uint mask[]; };
+layout(binding = 3, r32ui) uniform readonly uimageBuffer mask;
 
 // Whether fusion may read pixel (x, y): the mask lets it or a neighbour through.
 bool readable(uint x, uint y) {
@@ -29,7 +30,7 @@ bool readable(uint x, uint y) {
   const uint x1 = min(x + 1u, p.image_size.x - 1u), y1 = min(y + 1u, p.image_size.y - 1u);
   for (uint v = y0; v <= y1; ++v) {
     for (uint u = x0; u <= x1; ++u) {
-      if (mask[v * p.image_size.x + u] != 0u) return true;
+      if (imageLoad(mask, int(v * p.image_size.x + u)).x != 0u) return true;
     }
   }
   return false;
@@ -46,10 +47,10 @@ void main() {
   for (uint y = lo.y; y < hi.y; ++y) {
     for (uint x = lo.x; x < hi.x; ++x) {
       const uint i = y * p.image_size.x + x;
-      const float d = depth[i];
+      const float d = imageLoad(depth, int(i)).x;
       if (d > 0.0 && readable(x, y)) {
         far = max(far, d);
-        const vec4 n = normal[i];
+        const vec4 n = imageLoad(normal, int(i));
         const vec3 ray = vec3((float(x) - p.intrinsics.z) / p.intrinsics.x, (float(y) - p.intrinsics.w) / p.intrinsics.y, 1.0);
         const float a = n.w > 0.0 ? abs(dot(n.xyz, ray)) : 1.0;
         along = min(along, a);

@@ -25,9 +25,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "levelset_common.glsl"
 
-layout(std430, binding = 0) readonly buffer PhiIn { float phi_in[]; };
-layout(std430, binding = 1) readonly buffer Posteriors { vec2 posterior[]; };  // (P_f, P_b)
-layout(std430, binding = 2) readonly buffer Domain { uint domain[]; };         // non-zero = in
+// Inputs are texel buffers (engine/texel_view.h says why).
+layout(binding = 0, r32f) uniform readonly imageBuffer phi_texels;
+layout(binding = 1, r32f) uniform readonly imageBuffer posterior;  // (P_f, P_b) per pixel
+layout(binding = 2, r32ui) uniform readonly uimageBuffer domain;     // non-zero = in
+
+float phi_in(uint i) { return imageLoad(phi_texels, int(i)).x; }
 layout(std430, binding = 3) writeonly buffer PhiOut { float phi_out[]; };
 
 const float kInvPi = 0.31830988;
@@ -38,7 +41,7 @@ const float kMinDenominator = 1e-6;
 
 float phi_at(ivec2 q) {
   q = clamp(q, ivec2(0), ivec2(p.size) - 1);
-  return phi_in[uint(q.y) * p.size.x + uint(q.x)];
+  return phi_in(uint(q.y) * p.size.x + uint(q.x));
 }
 
 float heaviside(float phi) { return 0.5 - kInvPi * atan(phi / p.epsilon); }
@@ -63,8 +66,8 @@ void main() {
   ivec2 pixel;
   uint i;
   if (!levelset_pixel(pixel, i)) return;
-  const float c = phi_in[i];
-  if (domain[i] == 0u) {
+  const float c = phi_in(i);
+  if (imageLoad(domain, int(i)).x == 0u) {
     phi_out[i] = c;
     return;
   }
@@ -80,7 +83,8 @@ void main() {
   add_face(s - c, 0.25 * ((e + se) - (w + sw)), distance_flux, curvature_flux);
   add_face(n - c, 0.25 * ((e + ne) - (w + nw)), distance_flux, curvature_flux);
 
-  const vec2 post = posterior[i];
+  // Two r32f texels rather than one rg32f: rg32f would need shaderStorageImageExtendedFormats.
+  const vec2 post = vec2(imageLoad(posterior, int(2u * i)).x, imageLoad(posterior, int(2u * i + 1u)).x);
   const float h = heaviside(c);
   const float d = delta(c);
   const float denominator = max(post.x * h + post.y * (1.0 - h), kMinDenominator);

@@ -4,12 +4,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "levelset_common.glsl"
 
-layout(std430, binding = 0) readonly buffer Phi { float phi[]; };
+layout(binding = 0, r32f) uniform readonly imageBuffer phi;  // a texel buffer (engine/texel_view.h)
 layout(std430, binding = 1) writeonly buffer Mask { uint mask[]; };
 
 void main() {
   ivec2 pixel;
   uint i;
   if (!levelset_pixel(pixel, i)) return;
-  mask[i] = phi[i] <= 0.0 ? 1u : 0u;
+  mask[i] = imageLoad(phi, int(i)).x <= 0.0 ? 1u : 0u;
 }

@@ -18,8 +18,10 @@
 #include "sim_render.h"
 
 layout(push_constant) uniform PushBlock { SimNoisePush p; };
-layout(std430, binding = 0) readonly buffer Ideal { float ideal[]; };
-layout(std430, binding = 1) readonly buffer Incidence { float incidence[]; };
+// Inputs are texel buffers (engine/texel_view.h says why).
+layout(binding = 0, r32f) uniform readonly imageBuffer ideal_texels;
+layout(binding = 1, r32f) uniform readonly imageBuffer incidence;
+float ideal(uint i) { return imageLoad(ideal_texels, int(i)).x; }
 layout(std430, binding = 2) writeonly buffer Metres { float metres[]; };
 layout(std430, binding = 3) writeonly buffer Millimetres { uint millimetres[]; };
 
@@ -37,7 +39,7 @@ bool near_edge(uint i, float z) {
     for (int dx = -p.edge_width; dx <= p.edge_width; ++dx) {
       const int nx = x + dx, ny = y + dy;
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      const float zn = ideal[uint(ny * w + nx)];
+      const float zn = ideal(uint(ny * w + nx));
       if (zn <= 0.0 || abs(zn - z) > p.edge_jump) return true;
     }
   }
@@ -45,7 +47,7 @@ bool near_edge(uint i, float z) {
 }
 
 float sensed(uint i) {
-  float z = ideal[i];
+  float z = ideal(i);
   if (z <= 0.0) return 0.0;
   const uint stream = stream_start(i);
   if ((p.effects & SLAMM_SIM_NOISE_EDGES) != 0u && near_edge(i, z) &&
@@ -53,7 +55,7 @@ float sensed(uint i) {
     return 0.0;
   }
   // Most surfaces face the camera well inside the ramp's start: no acos for them.
-  const float c = clamp(incidence[i], 0.0, 1.0);
+  const float c = clamp(imageLoad(incidence, int(i)).x, 0.0, 1.0);
   if ((p.effects & SLAMM_SIM_NOISE_GRAZING) != 0u && c < cos(radians(p.grazing_start_deg))) {
     const float angle = degrees(acos(c));
     const float span = max(p.grazing_end_deg - p.grazing_start_deg, 1e-6);

@@ -10,12 +10,13 @@
 #include "icp_push.h"
 
 layout(push_constant) uniform PushBlock { IcpPush p; };
-layout(std430, binding = 0) readonly buffer RefVertex { vec4 ref_vertex[]; };
-layout(std430, binding = 1) readonly buffer RefIntensity { float ref_intensity[]; };
+// Inputs are texel buffers (engine/texel_view.h says why).
+layout(binding = 0, rgba32f) uniform readonly imageBuffer ref_vertex;
+layout(binding = 1, r32f) uniform readonly imageBuffer ref_intensity;
 layout(std430, binding = 2) writeonly buffer Marked { float marked[]; };
 
 void main() {
   const uint i = slamm_linear_index();
   if (i >= p.size.x * p.size.y) return;
-  marked[i] = ref_vertex[i].w > 0.0 ? ref_intensity[i] : -1.0;
+  marked[i] = imageLoad(ref_vertex, int(i)).w > 0.0 ? imageLoad(ref_intensity, int(i)).x : -1.0;
 }

@@ -10,23 +10,24 @@
 #include "slamm_workgroup.glsl"
 
 layout(push_constant) uniform PushBlock { MotionPush p; };
-layout(std430, binding = 0) readonly buffer VirtualDepth { float virtual_depth[]; };
-layout(std430, binding = 1) readonly buffer VirtualIntensity { float virtual_intensity[]; };
-layout(std430, binding = 2) readonly buffer LiveDepth { float live_depth[]; };
-layout(std430, binding = 3) readonly buffer LiveIntensity { float live_intensity[]; };
-layout(std430, binding = 4) readonly buffer Exclude { uint exclude[]; };
+// Inputs are texel buffers (engine/texel_view.h says why).
+layout(binding = 0, r32f) uniform readonly imageBuffer virtual_depth;
+layout(binding = 1, r32f) uniform readonly imageBuffer virtual_intensity;
+layout(binding = 2, r32f) uniform readonly imageBuffer live_depth;
+layout(binding = 3, r32f) uniform readonly imageBuffer live_intensity;
+layout(binding = 4, r32ui) uniform readonly uimageBuffer exclude;
 layout(std430, binding = 5) writeonly buffer Codes { uint codes[]; };
 
 uint motion_code(uint i) {
-  if ((p.flags & SLAMM_MOTION_EXCLUDE) != 0u && exclude[i] != 0u) return SLAMM_MOTION_NONE;
-  const float dv = virtual_depth[i];
-  const float dl = live_depth[i];
+  if ((p.flags & SLAMM_MOTION_EXCLUDE) != 0u && imageLoad(exclude, int(i)).x != 0u) return SLAMM_MOTION_NONE;
+  const float dv = imageLoad(virtual_depth, int(i)).x;
+  const float dl = imageLoad(live_depth, int(i)).x;
   if (!(dv > 0.0) || !(dl > 0.0)) return SLAMM_MOTION_NONE;
   const float threshold = max(p.min_depth_diff, p.noise_z2 * dl * dl);
   const float diff = dv - dl;
   if (diff > threshold) return SLAMM_MOTION_NEARER;
   if (-diff > threshold) return SLAMM_MOTION_FARTHER;
-  if (p.intensity_diff > 0.0 && abs(virtual_intensity[i] - live_intensity[i]) > p.intensity_diff) {
+  if (p.intensity_diff > 0.0 && abs(imageLoad(virtual_intensity, int(i)).x - imageLoad(live_intensity, int(i)).x) > p.intensity_diff) {
     return SLAMM_MOTION_APPEARANCE;
   }
   return SLAMM_MOTION_NONE;
