@@ -1,6 +1,6 @@
 // Upsilon, ray casting, on the GPU: against the analytic depth of a plane and spheres, against
 // reference::raycast on the same volume from random poses, and fusion followed by ray casting
-// from the same pose reproducing the fused depth.
+// from the same pose reproducing the fused depth (at 128^3 and at 512^3, the texel views' limit).
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -66,6 +66,8 @@ class RaycastGpu : public test::GpuTest {
  protected:
   std::mt19937 rng{test::fresh_seed()};
   Raycaster raycaster{context()};
+
+  void expect_cast_reproduces_fused_depth(int resolution);
 
   RaycastImages cast(const TsdfVolume& volume, const Intrinsics& k, const Pose& pose) {
     RaycastMaps maps(context(), k);
@@ -329,7 +331,9 @@ TEST_F(RaycastGpu, AWindowOfTheViewCastsThoseRaysOfTheWholeView) {
   EXPECT_LE(coarse_bad, vp.size() / 50) << coarse_bad << " of " << vp.size() << " level-2 vertices differ";
 }
 
-TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {
+// Fuses a synthetic frame into a 3.2 m volume of resolution^3 voxels and casts it from the frame's pose:
+// the cast must give the fused depth back (median within a quarter voxel, 95 % within one).
+void RaycastGpu::expect_cast_reproduces_fused_depth(int resolution) {
   const auto frame = make_synthetic_frame(test::fresh_seed(), kW, kH, 0.0f);
   Image<float> depth(kW, kH);
   for (std::size_t i = 0; i < depth.size(); ++i) depth.pixels[i] = static_cast<float>(frame.depth.pixels[i]) * 0.001f;
@@ -341,7 +345,7 @@ TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {
   const auto normals = reference::normal_map(reference::vertex_map(depth, frame.intrinsics), PreprocessParams{});
   engine::Buffer n(context(), normals.size() * 16, engine::MemoryIntent::DeviceLocal, "normals");
   upload_image(context(), n, normals);
-  const TsdfVolumeConfig config{128, 3.2, Pose(Eigen::Translation3d(-1.6, -1.6, 0.2)), 5.0, 100.0f};
+  const TsdfVolumeConfig config{resolution, 3.2, Pose(Eigen::Translation3d(-1.6, -1.6, 0.2)), 5.0, 100.0f};
   TsdfVolume volume(context(), config);
   TsdfIntegrator integrator(context(), frame.intrinsics);
   engine::Stream s(context());
@@ -377,6 +381,15 @@ TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) {
   const double voxel = volume.voxel_size();
   EXPECT_LT(errors[errors.size() / 2], 0.25 * voxel) << "median error";
   EXPECT_LT(errors[errors.size() * 95 / 100], voxel) << "95th percentile";
+}
+
+TEST_F(RaycastGpu, FusingAFrameThenCastingFromItsPoseReproducesItsDepth) { expect_cast_reproduces_fused_depth(128); }
+
+// 512^3: each word array of the 1 GiB volume is 2^27 texels, lavapipe's (and most GPUs')
+// maxTexelBufferElements exactly, read by fusion and the ray caster through texel views.
+TEST_F(RaycastGpu, A512VolumeReadThroughTexelViewsAtTheirLimitReproducesTheFusedDepthToo) {
+  if (context().info().max_texel_buffer_elements < (1u << 27)) GTEST_SKIP() << "fewer than 2^27 texels per view";
+  expect_cast_reproduces_fused_depth(512);
 }
 
 }  // namespace
