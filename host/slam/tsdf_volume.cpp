@@ -26,6 +26,15 @@ engine::Buffer make_voxels(engine::Context& context, const TsdfVolumeConfig& con
   if (!info.buffer_device_address) {
     throw engine::UnsupportedError(fmt::format("{}: TSDF volumes need bufferDeviceAddress", info.name));
   }
+  // Fusion and ray casting read each of the volume's two word arrays through one texel view.
+  const auto side = static_cast<std::uint64_t>(config.resolution);
+  const std::uint64_t voxels = side * side * side;
+  if (voxels > info.max_texel_buffer_elements) {
+    throw engine::UnsupportedError(fmt::format(
+        "a {}^3 TSDF volume has {} voxels, more than {} reads through one texel view ({}, "
+        "maxTexelBufferElements); lower --resolution",
+        config.resolution, voxels, info.name, info.max_texel_buffer_elements));
+  }
   std::uint64_t device_memory = 0;
   for (const auto& h : info.heaps) device_memory = std::max(device_memory, h.device_local ? h.size : 0);
   if (bytes > device_memory / 2) {
