@@ -1,5 +1,6 @@
-// Voxel storage of a TSDF volume, reached through its buffer device address so that one code
-// path serves 64^3 and 512^3 (1 GiB, beyond any storage-buffer binding on lavapipe).
+// Voxel storage of a TSDF volume, written through its buffer device address so that one code
+// path serves 64^3 and 512^3 (1 GiB, beyond any storage-buffer binding on lavapipe), and read
+// through two texel views of it, one per word array (TsdfVolume::tsdf_words/colour_words).
 //
 // A voxel is two words, x = packHalf2x16(tsdf, weight) and y = packUnorm4x8(r, g, b, colour
 // weight/255), kept in two arrays of n^3 words: the tsdf words, then the colour words. Ray
@@ -28,10 +29,6 @@ uint voxel_index(ivec3 c, uint n) {
 
 // Where voxel `index` of a volume of n^3 keeps its colour word (its tsdf word is v[index]).
 uint colour_word(uint index, uint n) { return n * n * n + index; }
-// Both words of voxel `index`: (tsdf, colour).
-uvec2 voxel_load(Voxels volume, uint index, uint n) {
-  return uvec2(volume.v[index], volume.v[colour_word(index, n)]);
-}
 
 // (tsdf, weight) of a tsdf word; weight 0 reads as free space.
 vec2 voxel_tsdf(uint word) {
