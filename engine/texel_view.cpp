@@ -12,10 +12,6 @@ VkDeviceSize TexelView::texel_bytes(VkFormat format) {
     case VK_FORMAT_R32_UINT:
     case VK_FORMAT_R32_SFLOAT:
       return 4;
-    case VK_FORMAT_R32G32_UINT:
-    case VK_FORMAT_R32G32_SFLOAT:
-      return 8;
-    case VK_FORMAT_R32G32B32A32_UINT:
     case VK_FORMAT_R32G32B32A32_SFLOAT:
       return 16;
     default:

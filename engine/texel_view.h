@@ -29,7 +29,8 @@ class TexelView {
 
   VkBufferView handle() const noexcept { return view_.get(); }
   VkDeviceSize count() const noexcept { return count_; }
-  // Bytes per texel of the formats a view may have; 0 for any other.
+  // Bytes per texel of the formats a view may have (those slamm's kernels read: R32_UINT,
+  // R32_SFLOAT, R32G32B32A32_SFLOAT, which need no extended storage formats); 0 for any other.
   static VkDeviceSize texel_bytes(VkFormat format);
 
  private:

@@ -30,8 +30,7 @@
 #include "tsdf_voxel.glsl"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
-// The per-pixel inputs and the voxels are read as texel buffers: on lavapipe a texel load is one
-// gather for the eight lanes of a SIMD register, where a buffer load is a loop over them.
+// The per-pixel inputs and the voxels are read as texel buffers (engine/texel_view.h says why).
 layout(binding = 0, r32f) uniform readonly imageBuffer depth_texels;
 layout(binding = 1, r32ui) uniform readonly uimageBuffer rgba_texels;
 layout(binding = 2, r32ui) uniform readonly uimageBuffer mask_texels;

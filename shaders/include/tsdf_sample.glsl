@@ -3,9 +3,8 @@
 // host/slam/tsdf_reference.cpp mirrors these functions.
 //
 // The volume is read through two texel buffers (TsdfVolume::tsdf_words() and colour_words()),
-// which the including shader binds at SLAMM_TSDF_TEXELS_BINDING and the binding after it: on
-// lavapipe a texel load is one gather for the eight lanes of a SIMD register, where a
-// device-address load is a loop over them.
+// which the including shader binds at SLAMM_TSDF_TEXELS_BINDING and the binding after it
+// (engine/texel_view.h says why texel buffers).
 #ifndef SLAMM_TSDF_SAMPLE_GLSL
 #define SLAMM_TSDF_SAMPLE_GLSL
 

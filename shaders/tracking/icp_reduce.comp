@@ -15,8 +15,7 @@
 #include "tsdf_voxel.glsl"
 
 layout(push_constant) uniform PushBlock { IcpPush p; };
-// The maps are read as texel buffers: on lavapipe a texel load is one gather for the eight
-// lanes of a SIMD register, where a buffer load is a loop over them.
+// The maps are read as texel buffers (engine/texel_view.h says why).
 layout(binding = 0, rgba32f) uniform readonly imageBuffer live_vertex;
 layout(binding = 1, rgba32f) uniform readonly imageBuffer live_normal;
 layout(binding = 2, r32f) uniform readonly imageBuffer live_intensity;

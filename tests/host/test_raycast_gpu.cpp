@@ -331,8 +331,9 @@ TEST_F(RaycastGpu, AWindowOfTheViewCastsThoseRaysOfTheWholeView) {
   EXPECT_LE(coarse_bad, vp.size() / 50) << coarse_bad << " of " << vp.size() << " level-2 vertices differ";
 }
 
-// Fuses a synthetic frame into a 3.2 m volume of resolution^3 voxels and casts it from the frame's pose:
-// the cast must give the fused depth back (median within a quarter voxel, 95 % within one).
+// Fuses a synthetic frame into a 3.2 m volume of resolution^3 voxels and casts it from the
+// frame's pose: the cast must give the fused depth back (median within a quarter voxel, 95 %
+// within one).
 void RaycastGpu::expect_cast_reproduces_fused_depth(int resolution) {
   const auto frame = make_synthetic_frame(test::fresh_seed(), kW, kH, 0.0f);
   Image<float> depth(kW, kH);
