@@ -27,7 +27,7 @@ TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intri
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       integrate_(context, {&shaders::fusion_integrate, {kTexels, kTexels, kTexels, kBuffer, kTexels, kBuffer, kTexels, kTexels},
-                           sizeof(gpu::TsdfViewPush), {8, 8, 8}, {}}),
+                           sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::set_window(const Intrinsics& window) {

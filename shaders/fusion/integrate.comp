@@ -1,15 +1,16 @@
 #version 460
-// F, TSDF fusion (KinectFusion; DESIGN.md section 5): one 8x8x8 workgroup per brick kept by
-// cull_bricks. For each voxel centre p: p_c = T_cv p; if z > 0 and p_c projects (nearest
-// pixel) onto a valid depth: d is read at the exact sub-pixel projection, interpolating inverse
-// depth bilinearly over the four pixels around it (exact for planes: 1/z is affine in the image)
-// when all four are valid and agree within mu, else the nearest pixel's depth. Nearest-pixel
-// depth alone puts +-half a pixel of depth change into eta, which on floors seen at grazing
-// angles is centimetres and fuses as a staircase that biases tracking. eta = d - z, and the
-// signed distance is its component along the pixel's normal n (live normal map, facing the
-// camera): sdf = eta * max(|n . p_c / z|, SLAMM_MIN_SDF_COS), or eta where n is invalid. With the
-// plain eta a floor seen at a grazing angle alpha gets a band only mu * sin(alpha) thick, which
-// misses most voxel centres, so the floor never gets a zero crossing and tracking loses the
+// F, TSDF fusion (KinectFusion; DESIGN.md section 5): one 8x8 workgroup per brick kept by
+// cull_bricks, each invocation a column of the brick's voxels. For each voxel centre p:
+// p_c = T_cv p; if z > 0 and p_c projects (nearest pixel) onto a valid depth: d is read at the
+// exact sub-pixel projection, interpolating inverse depth bilinearly over the four pixels around
+// it (exact for planes: 1/z is affine in the image) when all four are valid and agree within mu,
+// else the nearest pixel's depth. Nearest-pixel depth alone puts +-half a pixel of depth change
+// into eta, which on floors seen at grazing angles is centimetres and fuses as a staircase that
+// biases tracking. eta = d - z, and the signed distance is its component along the pixel's
+// normal n (live normal map, facing the camera): sdf = eta * max(|n . p_c / z|,
+// SLAMM_MIN_SDF_COS), or eta where n is invalid. With the plain eta a floor seen at a grazing
+// angle alpha gets a band only mu * sin(alpha) thick, which misses most voxel centres, so the
+// floor never gets a zero crossing and tracking loses the
 // constraint it gives. If sdf >= -mu: f = min(1, sdf/mu),
 // F' = (F W + f) / (W + 1), W' = min(W + 1, W_max); colour is averaged only where |sdf| < mu,
 // with its own weight. Free space (f = 1) is fused only in bricks that held a surface before the
@@ -26,6 +27,7 @@
 // after W_max frames of averaging against it.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_EXT_control_flow_attributes : require
 #include "slamm_workgroup.glsl"
 #include "tsdf_voxel.glsl"
 
@@ -128,17 +130,27 @@ void main() {
   if (group >= listed.x) return;
   const uint entry = listed.y;
   const uint id = entry & ~SLAMM_BRICK_FUSES_FREE_SPACE;
+  const bool fuses_free_space = (entry & SLAMM_BRICK_FUSES_FREE_SPACE) != 0u;
   const uint bricks = p.n / SLAMM_BRICK;
   const uvec3 brick = uvec3(id % bricks, (id / bricks) % bricks, id / (bricks * bricks));
-  const ivec3 c = ivec3(brick * SLAMM_BRICK + gl_LocalInvocationID);
   Voxels volume = Voxels(p.voxels);
-  const uint index = voxel_index(c, p.n);
-  const uvec2 before = uvec2(imageLoad(tsdf_texels, int(index)).x, imageLoad(colour_texels, int(index)).x);
-  const uvec2 after = fused(c, before, (entry & SLAMM_BRICK_FUSES_FREE_SPACE) != 0u);
-  if (after.x != before.x) volume.v[index] = after.x;
-  if (after.y != before.y) volume.v[colour_word(index, p.n)] = after.y;
-  const vec2 fw = unpackHalf2x16(after.x);
-  if (fw.y > 0.0 && fw.x < 1.0) {
+  // An 8x8 workgroup, each invocation fusing the brick's column of 8 voxels along z: lavapipe
+  // spends more on starting an invocation of this kernel than on most voxels' fusion, and with
+  // one voxel per invocation that overhead was a fifth of F's time (bench integrate_256, both
+  // ways in one process: 59 against 75 ms). The loop is unrolled: as a loop it was slower still.
+  const uvec3 column = brick * SLAMM_BRICK + uvec3(gl_LocalInvocationID.xy, 0u);
+  bool surface = false;
+  [[unroll]] for (uint z = 0u; z < SLAMM_BRICK; ++z) {
+    const ivec3 c = ivec3(column + uvec3(0u, 0u, z));
+    const uint index = voxel_index(c, p.n);
+    const uvec2 before = uvec2(imageLoad(tsdf_texels, int(index)).x, imageLoad(colour_texels, int(index)).x);
+    const uvec2 after = fused(c, before, fuses_free_space);
+    if (after.x != before.x) volume.v[index] = after.x;
+    if (after.y != before.y) volume.v[colour_word(index, p.n)] = after.y;
+    const vec2 fw = unpackHalf2x16(after.x);
+    surface = surface || (fw.y > 0.0 && fw.x < 1.0);
+  }
+  if (surface) {
     const uint regions = (bricks + SLAMM_REGION_BRICKS - 1u) / SLAMM_REGION_BRICKS;
     const uvec3 r = brick / SLAMM_REGION_BRICKS;
     flags[id] = 1u;
