@@ -137,8 +137,7 @@ void run(const Options& o) {
     samples.measure(stream, o, tag + "_in_reference_L1", "reference_pyramid_L1" + tag, [&](engine::Stream& s) {
       reference.record(s, raycaster, volume, Pose::Identity(), {}, 1);
     });
-    // One Gauss-Newton iteration of E at levels 0 and 1 (the scene iterates at levels 1 and 2, up
-    // to 20 + 10 a frame; objects at all three).
+    // One Gauss-Newton iteration of E at level 0 (a frame takes up to 10 + 5 + 4).
     const auto& l0 = pre.level(0);
     const TrackingLevel live{&l0.vertex, &l0.normal, &l0.intensity, l0.intrinsics};
     const TrackingLevel ref{&maps[0].vertex, &maps[0].normal, &maps[0].intensity, maps[0].intrinsics};

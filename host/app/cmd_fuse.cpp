@@ -27,7 +27,7 @@ void add_fuse_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--icp-iterations", o->icp_iterations,
-                  "Gauss-Newton iterations per pyramid level, fine to coarse (0 skips a level; default 0,20,10)")
+                  "Gauss-Newton iterations per pyramid level, fine to coarse (0 skips a level; default 10,5,4)")
       ->delimiter(',');
   cmd->add_option("--reference-level", o->reference_level,
                   "Pyramid level the model is ray cast at for tracking, coarser ones derived (default 0; 1 casts a "

@@ -31,11 +31,14 @@ struct SceneSlamConfig {
   // voxel model their fused signed distances follow the live normals, and the 7x7 one left the
   // carried box's model 1.6 -> 1.9 mm off.
   PreprocessParams preprocess{.sigma_space = 4.5f, .radius = 3};
-  // E iterates at levels 1 and 2 only (level 1 needs up to 20: with a cap of 5 it stopped
-  // short, 12 simulated frames ATE 13 mm). A level-1 iteration is a quarter of a level-0 one,
-  // so E costs ~40 % of its time with all three ({10, 5, 4}), and tracks as well or better:
-  // 7-Scenes ATE 10.21 against 10.25 mm, 12 simulated frames 2.8 against 4.9 mm.
-  IcpParams icp{.iterations = {0, 20, 10}};
+  // E iterates at all three levels. Without level 0 ({0, 20, 10}: level 1 needs up to 20, with
+  // a cap of 5 it stopped short, 12 simulated frames ATE 13 mm) E costs ~40 % of its time
+  // (a level-1 iteration is a quarter of a level-0 one) and tracks as well or better: 7-Scenes
+  // ATE 10.21 against 10.25 mm, 12 simulated frames 2.8 against 4.9 mm. Level 0 stays until
+  // the workbench (tests/e2e/test_run_workbench.cpp: every model within 3 mm) has been run
+  // without it: the one run (session 17) had the green book 3.43 mm off, but with a ray-caster
+  // change that alone put it at 3.44 and was reverted.
+  IcpParams icp;
   // The pyramid level E's reference is ray cast at; the coarser levels are derived from the
   // cast as the live ones are from the frame (block averages). No coarser than E's finest
   // level with iterations. A cast at level 1 reads a quarter of the rays (7-Scenes: the frame
