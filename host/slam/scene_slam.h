@@ -35,9 +35,11 @@ struct SceneSlamConfig {
   // a cap of 5 it stopped short, 12 simulated frames ATE 13 mm) E costs ~40 % of its time
   // (a level-1 iteration is a quarter of a level-0 one) and tracks as well or better: 7-Scenes
   // ATE 10.21 against 10.25 mm, 12 simulated frames 2.8 against 4.9 mm. Level 0 stays until
-  // the workbench (tests/e2e/test_run_workbench.cpp: every model within 3 mm) has been run
-  // without it: the one run (session 17) had the green book 3.43 mm off, but with a ray-caster
-  // change that alone put it at 3.44 and was reverted.
+  // the runs are within their bars without it. Session 25 ran both with {0, 20, 10} (and F's
+  // column kernel, which changes no voxel): the workbench passed (green book 2.01 mm, all five
+  // within 3), but the default run (tests/e2e/test_run_cli.cpp) did not: gray_box 7.8 mm and
+  // the figure 3.4 mm, its regrasp failed. Why the scene's camera matters to those two models
+  // was not found.
   IcpParams icp;
   // The pyramid level E's reference is ray cast at; the coarser levels are derived from the
   // cast as the live ones are from the frame (block averages). No coarser than E's finest
