@@ -26,8 +26,9 @@ TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intri
       tiles_(context, {&shaders::fusion_depth_tiles, {kTexels, kTexels, kBuffer, kTexels}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
       cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
+      // A workgroup per brick, an invocation per column of its voxels (integrate.comp).
       integrate_(context, {&shaders::fusion_integrate, {kTexels, kTexels, kTexels, kBuffer, kTexels, kBuffer, kTexels, kTexels},
-                           sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
+                           sizeof(gpu::TsdfViewPush), {SLAMM_BRICK, SLAMM_BRICK, 1}, {}}),
       tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::set_window(const Intrinsics& window) {
