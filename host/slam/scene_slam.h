@@ -38,8 +38,9 @@ struct SceneSlamConfig {
   // the runs are within their bars without it. Session 25 ran both with {0, 20, 10} (and F's
   // column kernel, which changes no voxel): the workbench passed (green book 2.01 mm, all five
   // within 3), but the default run (tests/e2e/test_run_cli.cpp) did not: gray_box 7.8 mm and
-  // the figure 3.4 mm, its regrasp failed. Why the scene's camera matters to those two models
-  // was not found.
+  // the figure 3.4 mm, its regrasp failed. It is not a worse camera: on `slamm sim --frames 60`
+  // it tracks better (ATE 4.0 against 5.3 mm). More likely the run is sensitive to any change of
+  // S_0 and the camera; the gray box's model and the figure's regrasp are where it broke.
   IcpParams icp;
   // The pyramid level E's reference is ray cast at; the coarser levels are derived from the
   // cast as the live ones are from the frame (block averages). No coarser than E's finest
