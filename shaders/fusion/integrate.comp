@@ -10,8 +10,8 @@
 // normal n (live normal map, facing the camera): sdf = eta * max(|n . p_c / z|,
 // SLAMM_MIN_SDF_COS), or eta where n is invalid. With the plain eta a floor seen at a grazing
 // angle alpha gets a band only mu * sin(alpha) thick, which misses most voxel centres, so the
-// floor never gets a zero crossing and tracking loses the
-// constraint it gives. If sdf >= -mu: f = min(1, sdf/mu),
+// floor never gets a zero crossing and tracking loses the constraint it gives.
+// If sdf >= -mu: f = min(1, sdf/mu),
 // F' = (F W + f) / (W + 1), W' = min(W + 1, W_max); colour is averaged only where |sdf| < mu,
 // with its own weight. Free space (f = 1) is fused only in bricks that held a surface before the
 // frame (flag set; SLAMM_BRICK_FUSES_FREE_SPACE in the brick list), as voxel hashing allocates
