@@ -56,9 +56,14 @@ bool keep(uvec3 brick, bool fuses_free_space) {
   const uvec2 tile_lo = uvec2(lo) / SLAMM_DEPTH_TILE, tile_hi = uvec2(hi) / SLAMM_DEPTH_TILE;
   const uvec2 tile_count = (p.image_size + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE;
   if ((tile_hi.x - tile_lo.x + 1) * (tile_hi.y - tile_lo.y + 1) > kMaxTiles) return true;
-  // The nearest front, the farthest depth and the most grazing normal over the tiles, taken
-  // apart: a voxel's depth and normal may come from pixels in different tiles.
+  // Two bounds, each enough to drop the brick. Over all the tiles taken together: the nearest
+  // front, the farthest depth and the most grazing normal, taken apart (a voxel's depth and
+  // normal may come from pixels in different tiles). And tile by tile: a voxel's nearest pixel
+  // lies in one of the tiles, which bounds it by its own front and reach (depth_tiles.comp), so
+  // a brick in the gap between a near surface in one tile and a far one in another, or behind
+  // a wall where only the object's silhouette in front of it is grazing, is dropped.
   float front = 1e30, far = 0.0, along = 1.0;
+  bool a_tile_reaches = false;
   for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
     for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
       const vec4 t = tiles[ty * tile_count.x + tx];
@@ -66,10 +71,11 @@ bool keep(uvec3 brick, bool fuses_free_space) {
         front = min(front, t.x);
         far = max(far, t.y);
         along = min(along, t.z);
+        a_tile_reaches = a_tile_reaches || (z_min <= t.w && (fuses_free_space || z_max + 1e-4 > t.x));
       }
     }
   }
-  if (far <= 0.0) return false;
+  if (far <= 0.0 || !a_tile_reaches) return false;
   const float margin = 1.0 / p.intrinsics.x + 1.0 / p.intrinsics.y;
   const float behind = p.truncation / max(along - margin, SLAMM_MIN_SDF_COS);
   if (z_min > far + behind) return false;

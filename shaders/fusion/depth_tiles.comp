@@ -1,5 +1,6 @@
 #version 460
-// Summarises a metric depth image for brick culling, per 16x16 tile: (front, far, along, 0).
+// Summarises a metric depth image for brick culling, per tile of SLAMM_DEPTH_TILE^2
+// pixels: (front, far, along, reach).
 // far is the farthest valid depth and along the smallest |n . ray| of its valid pixels, the
 // factor F turns a depth difference into a signed distance with (see integrate.comp): the band
 // behind a surface that fusion updates is mu / that factor deep, 1-2 mu on surfaces facing the
@@ -7,7 +8,12 @@
 // which a voxel may still be in front of a pixel's band rather than in free space: d - mu -
 // mu / factor, the least over the tile; a voxel's depth is the pixel's, or interpolated between
 // four pixels that agree within mu, so at least d - mu, and its factor at least the pixel's
-// less the change of the ray across half a pixel. (0, 0, 1, 0) when the tile has no valid depth.
+// less the change of the ray across half a pixel. reach is the farthest depth at which a voxel
+// whose nearest pixel lies in the tile may still be updated: d + mu + mu / factor, the most
+// over the tile, the mirror of front. It is per pixel where far + mu / along pairs the tile's
+// farthest depth with its most grazing normal: at an object's edge those are different pixels
+// (the wall behind, the object's silhouette), and the pair reaches up to 5 mu behind the wall.
+// (0, 0, 1, 0) when the tile has no valid depth.
 // With a mask (flags bit 0) a pixel counts only within one pixel of a pixel the mask lets
 // through: integrate.comp gates a voxel by its nearest pixel and interpolates depth from the
 // 2x2 cell around its projection, so a tile of masked-out pixels updates nothing and its depth
@@ -43,7 +49,7 @@ void main() {
   const uvec2 lo = tile * SLAMM_DEPTH_TILE;
   const uvec2 hi = min(lo + SLAMM_DEPTH_TILE, p.image_size);
   const float margin = 1.0 / p.intrinsics.x + 1.0 / p.intrinsics.y;
-  float far = 0.0, along = 1.0, front = 1e30;
+  float far = 0.0, along = 1.0, front = 1e30, reach = 0.0;
   for (uint y = lo.y; y < hi.y; ++y) {
     for (uint x = lo.x; x < hi.x; ++x) {
       const uint i = y * p.image_size.x + x;
@@ -56,8 +62,9 @@ void main() {
         along = min(along, a);
         const float factor = n.w > 0.0 ? max(a - margin, SLAMM_MIN_SDF_COS) : 1.0;
         front = min(front, d - p.truncation - p.truncation / factor);
+        reach = max(reach, d + p.truncation + p.truncation / factor);
       }
     }
   }
-  tiles[tile.y * count.x + tile.x] = far > 0.0 ? vec4(front, far, along, 0.0) : vec4(0.0, 0.0, 1.0, 0.0);
+  tiles[tile.y * count.x + tile.x] = far > 0.0 ? vec4(front, far, along, reach) : vec4(0.0, 0.0, 1.0, 0.0);
 }

@@ -52,8 +52,10 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 // brick held a surface before the frame, or the volume fuses free space everywhere (flags bit
 // 2; integrate.comp).
 #define SLAMM_BRICK_FUSES_FREE_SPACE 0x80000000u
-// Depth tiles of 16x16 pixels summarise a frame for brick culling.
-#define SLAMM_DEPTH_TILE 16
+// Depth tiles of 8x8 pixels summarise a frame for brick culling: the smaller the tile, the
+// tighter its depth bounds (16x16 kept 9 % more bricks on 7-Scenes), but a brick reads every
+// tile it covers, and one covering more than 256 is kept unread (4x4 tiles kept more again).
+#define SLAMM_DEPTH_TILE 8
 // Ray casting starts and stops each tile of 8x8 rays within the depths of the surface bricks
 // that cover it (shaders/raycast/ray_ranges.comp).
 #define SLAMM_RAY_TILE 8

@@ -256,5 +256,56 @@ TEST_F(TsdfFusionGpu, AFlatWallFusedTwiceCarvesFreeSpaceOnlyInBricksThatHoldItsS
   EXPECT_GT(carved, 0) << "no free voxel shares a brick with the band";
 }
 
+TEST_F(TsdfFusionGpu, CullingDropsTheBricksBetweenANearSurfaceAndAFarOneBesideIt) {
+  // The left half of the image sees a wall at 0.6 m, the right half one at 1.7 m, the step on a
+  // tile boundary. A brick that projects across the step but lies between the two bands holds
+  // nothing this frame updates; culling must drop it (bounding a brick by all the tiles it
+  // covers taken together kept it), and still fuse every voxel the reference does.
+  TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.6, -0.64, 0.5)), 4.0, 100.0f};
+  TsdfVolume volume(context(), config);
+  const TsdfGrid before = volume.download(context());
+  Image<float> depth(kW, kH, 1.7f);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW / 2; ++x) depth.at(x, y) = 0.6f;
+  }
+  static_assert((kW / 2) % SLAMM_DEPTH_TILE == 0, "the step must lie on a tile boundary");
+  const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
+  const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
+  const auto d = device_from(depth, "depth");
+  const auto nb = device_from(facing, "normals");
+  const auto c = device_from(rgba, "rgba");
+  engine::Stream s(context());
+  s.begin();
+  volume.clear(s);
+  s.barrier();
+  integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
+  s.submit_and_wait();
+  TsdfGrid cpu = before;
+  reference::integrate(cpu, depth, facing, rgba, nullptr, kK, Pose::Identity(), {});
+  const auto diff = compare(volume.download(context()), cpu, before);
+  EXPECT_GT(diff.changed, 0u);
+  EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
+
+  // Bricks wholly beyond the near wall's band (0.6 m + 2 mu: its voxels' depth may blend up to
+  // mu) and wholly in front of the far wall's (1.7 m - 2 mu).
+  const double mu = volume.truncation(), side = SLAMM_BRICK * volume.voxel_size();
+  const auto kept = volume.kept_bricks(context());
+  const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
+  const int bricks = 64 / SLAMM_BRICK;
+  int in_gap = 0, across_step = 0;
+  for (std::uint32_t i = 0; i < kept; ++i) {
+    const auto id = static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE);
+    const int bx = id % bricks, bz = id / (bricks * bricks);
+    const double z_min = 0.5 + bz * side, z_max = z_min + side;
+    if (z_min > 0.6 + 2 * mu + 1e-3 && z_max < 1.7 - 2 * mu - 1e-3) ++in_gap;
+    // The step (image x = 80) is at world x 0.0033 z: inside the bricks of the column with
+    // world x from -0.12 to 0.04.
+    const double x0 = -0.6 + bx * side;
+    if (x0 < 0.0 && x0 + side > 0.0) ++across_step;
+  }
+  EXPECT_EQ(in_gap, 0) << "kept bricks between the two bands";
+  EXPECT_GT(across_step, 0) << "no kept brick straddles the step, so the test shows nothing";
+}
+
 }  // namespace
 }  // namespace slamm
