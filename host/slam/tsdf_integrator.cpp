@@ -29,7 +29,7 @@ TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intri
       // A workgroup per brick, an invocation per column of its voxels (integrate.comp).
       integrate_(context, {&shaders::fusion_integrate, {kTexels, kTexels, kTexels, kBuffer, kTexels, kBuffer, kTexels, kTexels},
                            sizeof(gpu::TsdfViewPush), {SLAMM_BRICK, SLAMM_BRICK, 1}, {}}),
-      tile_buffer_(context, tile_count(intrinsics) * 16, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
+      tile_buffer_(context, tile_count(intrinsics) * 64, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
 
 void TsdfIntegrator::set_window(const Intrinsics& window) {
   check_window(window, capacity_, "fusion");

@@ -15,6 +15,8 @@
 #include "tsdf_voxel.glsl"
 
 layout(push_constant) uniform PushBlock { TsdfViewPush p; };
+// Three vec4 per tile (depth_tiles.comp): (front, reach) of its nearer and of its farther
+// pixels, (far, along, slab), (axis, 0).
 layout(std430, binding = 0) readonly buffer Tiles { vec4 tiles[]; };
 layout(std430, binding = 1) buffer List { uint list[]; };
 // Brick flags: read, and a kept brick's is cleared here and set again by integrate.comp if it
@@ -24,14 +26,30 @@ layout(std430, binding = 2) buffer Flags { uint flags[]; };
 // A brick covering more tiles than this is kept without looking at them (it is near the camera).
 const uint kMaxTiles = 256;
 
+// Whether the brick (its corners in the camera frame) meets the slab of the tile's voxels along
+// the tile's axis (depth_tiles.comp); the brick is convex, so its extent along the axis is its
+// corners'.
+bool in_slab(uint tile, vec2 slab, const vec3 corners[8]) {
+  const vec3 axis = tiles[3 * tile + 2].xyz;
+  float lo = 1e30, hi = -1e30;
+  for (int i = 0; i < 8; ++i) {
+    const float s = dot(axis, corners[i]);
+    lo = min(lo, s);
+    hi = max(hi, s);
+  }
+  return hi + 1e-4 >= slab.x && lo - 1e-4 <= slab.y;
+}
+
 bool keep(uvec3 brick, bool fuses_free_space) {
   const float side = float(SLAMM_BRICK) * p.voxel_size;
   float z_min = 1e30, z_max = -1e30;
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
   bool straddles = false;
+  vec3 corners[8];  // camera frame
   for (int i = 0; i < 8; ++i) {
-    const vec3 corner = (vec3(brick) + vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1)) * side;
+    const vec3 corner = (vec3(brick) * float(SLAMM_BRICK) + 0.5 + vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1) * float(SLAMM_BRICK - 1)) * p.voxel_size;
     const vec3 c = transform_point(p.camera_from_volume, corner);
+    corners[i] = c;
     z_min = min(z_min, c.z);
     z_max = max(z_max, c.z);
     if (c.z <= p.near_plane) {
@@ -61,17 +79,24 @@ bool keep(uvec3 brick, bool fuses_free_space) {
   // normal may come from pixels in different tiles). And tile by tile: a voxel's nearest pixel
   // lies in one of the tiles, which bounds it by its own front and reach (depth_tiles.comp), so
   // a brick in the gap between a near surface in one tile and a far one in another, or behind
-  // a wall where only the object's silhouette in front of it is grazing, is dropped.
+  // a wall where only the object's silhouette in front of it is grazing, is dropped; and, where
+  // free space is not fused, by the tile's slab, so a brick above a floor seen at a grazing
+  // angle, inside the floor's depth range but off its band, is dropped too.
   float front = 1e30, far = 0.0, along = 1.0;
   bool a_tile_reaches = false;
   for (uint ty = tile_lo.y; ty <= tile_hi.y; ++ty) {
     for (uint tx = tile_lo.x; tx <= tile_hi.x; ++tx) {
-      const vec4 t = tiles[ty * tile_count.x + tx];
-      if (t.y > 0.0) {
-        front = min(front, t.x);
-        far = max(far, t.y);
-        along = min(along, t.z);
-        a_tile_reaches = a_tile_reaches || (z_min <= t.w && (fuses_free_space || z_max + 1e-4 > t.x));
+      const uint tile = ty * tile_count.x + tx;
+      const vec4 c = tiles[3 * tile];           // (front, reach) of the nearer, of the farther pixels
+      const vec4 bounds = tiles[3 * tile + 1];  // (far, along, slab)
+      if (bounds.x > 0.0) {
+        front = min(front, min(c.x, c.z));
+        far = max(far, bounds.x);
+        along = min(along, bounds.y);
+        const bool near_part = z_min <= c.y && z_max + 1e-4 > c.x, far_part = z_min <= c.w && z_max + 1e-4 > c.z;
+        const bool reaches = fuses_free_space ? z_min <= max(c.y, c.w)
+                                              : (near_part || far_part) && in_slab(tile, bounds.zw, corners);
+        a_tile_reaches = a_tile_reaches || reaches;
       }
     }
   }

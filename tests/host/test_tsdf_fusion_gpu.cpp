@@ -7,6 +7,8 @@
 #include <glm/packing.hpp>
 #include <glm/vec4.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "engine/stream.h"
@@ -85,6 +87,39 @@ GridDiff compare(const TsdfGrid& gpu, const TsdfGrid& cpu, const TsdfGrid& befor
   return d;
 }
 
+// A frame of tilted planes, each over a vertical strip of the image, with their exact normals:
+// most seen at a grazing angle, where a tile's depths span several bricks while its voxels
+// lie in a thin slab around the plane (the slab culling bounds bricks by).
+struct PlanesFrame {
+  Image<float> depth;
+  Image<glm::vec4> normals;
+};
+
+PlanesFrame random_planes(std::mt19937& rng, int width, int height, const Intrinsics& k) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PlanesFrame f{Image<float>(width, height, 0.0f), Image<glm::vec4>(width, height, glm::vec4(0.0f))};
+  int x0 = 0;
+  while (x0 < width) {
+    const int x1 = std::min(width, x0 + 20 + static_cast<int>(u(rng) * 40));
+    // A normal at 65-80 degrees to the view axis, facing the camera, through a point 1-1.8 m ahead.
+    const double tilt = (65.0 + 15.0 * u(rng)) * M_PI / 180.0, azimuth = 2.0 * M_PI * u(rng);
+    const Eigen::Vector3d n(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
+    const double c = n.dot(Eigen::Vector3d(0.0, 0.0, 1.0 + 0.8 * u(rng)));
+    for (int y = 0; y < height; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const Eigen::Vector3d ray((x - static_cast<double>(k.cx)) / static_cast<double>(k.fx),
+                                  (y - static_cast<double>(k.cy)) / static_cast<double>(k.fy), 1.0);
+        const double d = c / n.dot(ray);
+        if (d < 0.4 || d > 3.0) continue;
+        f.depth.at(x, y) = static_cast<float>(d);
+        f.normals.at(x, y) = glm::vec4(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()), 1.0f);
+      }
+    }
+    x0 = x1;
+  }
+  return f;
+}
+
 class TsdfFusionGpu : public test::GpuTest {
  protected:
   std::mt19937 rng{test::fresh_seed()};
@@ -96,13 +131,36 @@ class TsdfFusionGpu : public test::GpuTest {
     return b;
   }
 
+  // Voxels the reference updated in bricks the GPU's culling did not keep: culling's bounds must
+  // hold every voxel, not merely nearly all (the comparison below allows a few voxels whose
+  // projection falls within rounding of a pixel boundary to differ).
+  std::size_t updated_outside_kept_bricks(const TsdfVolume& volume, const TsdfGrid& before, const TsdfGrid& after) {
+    const auto kept = volume.kept_bricks(context());
+    const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
+    std::vector<bool> is_kept(volume.bricks(), false);
+    for (std::uint32_t i = 0; i < kept; ++i) is_kept[list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE] = true;
+    const int n = after.n, bricks = n / SLAMM_BRICK;
+    std::size_t outside = 0;
+    for (int z = 0; z < n; ++z) {
+      for (int y = 0; y < n; ++y) {
+        for (int x = 0; x < n; ++x) {
+          const std::size_t i = after.index(x, y, z);
+          if (after.weight[i] == before.weight[i] && after.tsdf[i] == before.tsdf[i]) continue;
+          const auto brick = static_cast<std::size_t>(((z / SLAMM_BRICK) * bricks + y / SLAMM_BRICK) * bricks + x / SLAMM_BRICK);
+          if (!is_kept[brick]) ++outside;
+        }
+      }
+    }
+    return outside;
+  }
+
   // Fuses two random frames into a random volume on both sides and compares. With a window,
   // the GPU fuses only the window's pixels (cropped images, the window's camera) and the
   // reference the whole frame: both with depth only well inside the window (as an object's
   // window has a margin around the object), since a voxel takes its colour from the pixel of
   // the nearest surface point, which may lie a truncation band beside its own pixel.
   void check(int n, const Image<std::uint32_t>* mask, const PixelWindow* window = nullptr,
-             MaskUse use = MaskUse::contribute, bool all_free_space = false) {
+             MaskUse use = MaskUse::contribute, bool all_free_space = false, bool planes = false) {
     if (window) integrator.set_window(in_window(kK, *window));
     // A 1.2 m volume about 1.3 m in front of the camera, randomly turned, partly outside the view.
     const Pose world_from_camera = random_pose(rng, 0.3, 0.05);
@@ -117,7 +175,12 @@ class TsdfFusionGpu : public test::GpuTest {
     for (int frame = 0; frame < 2; ++frame) {
       auto depth = test::random_depth_m(rng, kW, kH);
       const auto rgba = test::random_rgba(rng, kW, kH);
-      const auto normals = test::random_normals(rng, kW, kH);
+      auto normals = test::random_normals(rng, kW, kH);
+      if (planes) {
+        auto seen = random_planes(rng, kW, kH, kK);
+        depth = std::move(seen.depth);
+        normals = std::move(seen.normals);
+      }
       const Pose pose = world_from_camera * random_pose(rng, 0.02, 0.02);
       if (window) {
         for (int y = 0; y < kH; ++y) {
@@ -129,6 +192,7 @@ class TsdfFusionGpu : public test::GpuTest {
           }
         }
       }
+      const TsdfGrid cpu_before = cpu;
       reference::integrate(cpu, depth, normals, rgba, mask, kK, pose, {.heal = use == MaskUse::heal, .all_free_space = all_free_space});
       const PixelWindow all = window ? *window : full_window(kK);
       const auto d = device_from(crop(depth, all), "depth");
@@ -140,6 +204,7 @@ class TsdfFusionGpu : public test::GpuTest {
       s.submit_and_wait();
       EXPECT_LT(volume.kept_bricks(context()), volume.bricks()) << "culling kept every brick";
       EXPECT_GT(volume.kept_bricks(context()), 0u);
+      EXPECT_EQ(updated_outside_kept_bricks(volume, cpu_before, cpu), 0u) << "culling dropped a brick the frame updates";
     }
     const TsdfGrid gpu = volume.download(context());
     const auto diff = compare(gpu, cpu, before);
@@ -165,6 +230,10 @@ class TsdfFusionGpu : public test::GpuTest {
 };
 
 TEST_F(TsdfFusionGpu, MatchesReferenceOnRandomVolumesAndFrames) { check(64, nullptr); }
+
+TEST_F(TsdfFusionGpu, MatchesReferenceOnPlanesSeenAtGrazingAngles) {
+  check(64, nullptr, nullptr, MaskUse::contribute, false, true);
+}
 
 TEST_F(TsdfFusionGpu, FusingFreeSpaceEverywhereMatchesTheReference) {
   check(64, nullptr, nullptr, MaskUse::contribute, true);
