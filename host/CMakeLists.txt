@@ -53,6 +53,7 @@ add_library(slamm_host STATIC
   pipeline/run_job.cpp
   pipeline/sim_bench.cpp
   pipeline/sim_job.cpp
+  pipeline/object_stage_timings.cpp
   pipeline/summary_json.cpp
   slam/icp_params.cpp
   slam/icp_reference.cpp

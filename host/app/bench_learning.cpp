@@ -14,6 +14,7 @@
 #include "host/core/worker_pool.h"
 #include "host/objects/object_learner.h"
 #include "host/pipeline/motion_watch.h"
+#include "host/pipeline/object_stage_timings.h"
 #include "host/sim/render_world.h"
 #include "host/sim/scene_renderer.h"
 #include "host/slam/scene_slam.h"
@@ -77,7 +78,8 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
 
   // Wall-clock ms per watched frame of the scene and n object learners, on `threads` workers.
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const auto measure = [&](int n, const objects::ObjectLearnerConfig& learner_config, int threads) {
+  const auto measure = [&](int n, const objects::ObjectLearnerConfig& learner_config, int threads,
+                           ObjectStageTimings* first_stages = nullptr) {
     WorkerPool pool(std::min(n, threads));
     std::deque<objects::ObjectLearner> learners;  // not movable (they own GPU streams)
     for (int i = 0; i < n; ++i) {
@@ -99,7 +101,10 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
       // while another's host side reads back, solves and masks.
       std::vector<std::function<void()>> tasks;
       for (auto& l : learners) {
-        tasks.emplace_back([&] { l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask); });
+        tasks.emplace_back([&] {
+          const auto r = l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask);
+          if (first_stages && &l == &learners.front()) first_stages->add(r);
+        });
       }
       pool.run_all(tasks);
       ms.push_back(ms_since(start));
@@ -108,8 +113,9 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
   };
   nlohmann::json rows = nlohmann::json::array();
   double first_object_ms = 0;
+  ObjectStageTimings first_stages;  // of the one object
   for (const int n : {0, 1, 2, 4, 8}) {
-    const Summary s = measure(n, {}, cores);
+    const Summary s = measure(n, {}, cores, n == 1 ? &first_stages : nullptr);
     if (n == 1) first_object_ms = s.median - rows[0]["median_ms"].get<double>();
     const double scene_ms = rows.empty() ? s.median : rows[0]["median_ms"].get<double>();
     const double per_extra = n > 1 ? (s.median - scene_ms - first_object_ms) / (n - 1) : 0;
@@ -121,6 +127,12 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
     rows.push_back({{"objects", n}, {"median_ms", s.median}, {"min_ms", s.min}, {"max_ms", s.max},
                     {"extra_object_over_first", n > 1 ? per_extra / first_object_ms : 0.0}});
   }
+  const nlohmann::json stages = first_stages.json();
+  fmt::print("{:<20} raycast {:.1f}, preprocess {:.1f}, track {:.1f}, integrate {:.1f} ms on the device, host {:.1f} ms "
+             "(medians)\n",
+             "learn_1_stages", stages["raycast"]["median"].get<double>(), stages["preprocess"]["median"].get<double>(),
+             stages["track"]["median"].get<double>(), stages["integrate"]["median"].get<double>(),
+             stages["host"]["median"].get<double>());
   // The baseline of the object's window: one object processed in whole frames.
   objects::ObjectLearnerConfig whole;
   whole.model.windowed = false;
@@ -144,6 +156,7 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
                         {"height", k.height},
                         {"rows", rows},
                         {"first_object_ms", first_object_ms},
+                        {"first_object_stage_ms", stages},
                         {"one_object_whole_frames", {{"median_ms", w.median}, {"min_ms", w.min}, {"max_ms", w.max},
                                                      {"object_ms", whole_ms}}}};
 }

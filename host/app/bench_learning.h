@@ -1,8 +1,9 @@
 // The learning stage of `slamm bench` (issue 6): wall-clock ms per frame of what a run does for
 // each watched frame - the scene's part (preprocessing the live frame, S_0's virtual view, Gamma
 // with the robot's self-mask) and each object's (predict, mask, preprocess, track, fuse) - for
-// 1, 2, 4 and 8 objects of the default scene at 640x480. Objects are learned one after
-// another today (no pipelining yet), so each extra object costs about what the first did.
+// 1, 2, 4 and 8 objects of the default scene at 640x480, the objects' learners on a worker
+// pool (each records and submits its own command buffers); and for the one object, its device
+// time by stage and its host time besides.
 #pragma once
 
 #include <nlohmann/json.hpp>

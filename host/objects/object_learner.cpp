@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
+#include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 #include "host/core/back_projection.h"
@@ -118,6 +120,17 @@ bool ObjectLearner::still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b
 
 ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                                          const cv::Mat1b& moved, const Pose* guess) {
+  const auto start = std::chrono::steady_clock::now();
+  model_.take_raycast_ms();  // casts before this frame (seeding) are not its
+  ObjectFrameReport report = learn(frame, robot, moved, guess);
+  report.gpu.raycast = model_.take_raycast_ms();
+  const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  report.host_ms = std::max(0.0, wall - report.gpu.total());
+  return report;
+}
+
+ObjectFrameReport ObjectLearner::learn(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
+                                       const cv::Mat1b& moved, const Pose* guess) {
   if (guess) {
     model_.place(*guess);
     at_rest_ = false;

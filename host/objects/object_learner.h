@@ -81,7 +81,8 @@ class ObjectLearner {
   // to move (until then it is fused where it stands, without E) and is where a lost object is
   // looked for. `guess`: where the object is predicted to be (the hand that
   // carries it, GraspFollower): E starts there and is guided by it (TrackOptions::guided),
-  // and a lost object is not searched for.
+  // and a lost object is not searched for. The report holds the frame's device time by stage
+  // and the host's time besides.
   ObjectFrameReport observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                             const cv::Mat1b& moved = {}, const Pose* guess = nullptr);
 
@@ -105,6 +106,9 @@ class ObjectLearner {
   const std::map<std::string, int>& lost_reasons() const noexcept { return lost_reasons_; }
 
  private:
+  // observe() less its timing.
+  ObjectFrameReport learn(const LearnerFrame& frame, const Image<std::uint32_t>& robot, const cv::Mat1b& moved,
+                          const Pose* guess);
   const Intrinsics intrinsics_;
   discovery::SupportPlane plane_;
   ObjectLearnerConfig config_;

@@ -131,6 +131,7 @@ ObjectModel::Prediction ObjectModel::predict(const Pose& world_from_camera) {
   stream_.begin();
   reference_.record(stream_, raycaster_, volume_, predicted_object_from_camera_);
   stream_.submit_and_wait();
+  raycast_ms_ += device_ms(stream_);
   const Image<float> depth = download_image<float>(context_, reference_.level0().depth, window_.width, window_.height);
   double n = 0;
   for (int y = 0; y < depth.height; ++y) {
@@ -193,7 +194,7 @@ ObjectFrameReport ObjectModel::upload(const Image<std::uint16_t>& depth, const I
   stream_.begin();
   preprocessor_.record(stream_);
   stream_.submit_and_wait();
-  report.gpu_ms = device_ms(stream_);
+  report.gpu.preprocess = device_ms(stream_);
   return report;
 }
 
@@ -215,7 +216,7 @@ ObjectFrameReport ObjectModel::fuse(const Image<std::uint16_t>& depth, const Ima
   ObjectFrameReport report = upload(depth, rgba, mask);
   if (!report.failure.empty()) return report;
   record_fusion(world_from_object_.inverse() * world_from_camera);
-  report.gpu_ms += device_ms(stream_);
+  report.gpu.integrate = device_ms(stream_);
   report.fused = true;
   return report;
 }
@@ -254,7 +255,7 @@ ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth,
   // object's frame, from the prediction (where the object was in the last frame).
   const TrackResult r = tracker_.track(stream_, preprocessor_.tracking(), reference_.tracking(), predicted_object_from_camera_,
                                        predicted_object_from_camera_, options.coarsest_level);
-  report.gpu_ms += r.gpu_ms;
+  report.gpu.track = r.gpu_ms;
   report.inlier_share = r.inliers / report.pixels;
   const Pose estimate = orthonormalized(world_from_camera * r.world_from_live.inverse());
   report.failure = implausible(r, report.inlier_share, estimate, options);
@@ -265,7 +266,7 @@ ObjectFrameReport ObjectModel::track_and_fuse(const Image<std::uint16_t>& depth,
   const Pose object_from_camera = world_from_object_.inverse() * world_from_camera;
   if (options.fuse) {
     record_fusion(object_from_camera);
-    report.gpu_ms += device_ms(stream_);
+    report.gpu.integrate = device_ms(stream_);
     report.fused = true;
   }
   return report;

@@ -19,6 +19,7 @@
 #include <functional>
 #include <opencv2/core/mat.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/context.h"
@@ -75,6 +76,13 @@ struct ObjectModelConfig {
   static IcpParams object_icp_params();
 };
 
+// Device time (ms) of an object's frame by stage: the model's ray cast (predict), the masked
+// frame's preprocessing, E and F.
+struct ObjectStageMs {
+  double raycast = 0, preprocess = 0, track = 0, integrate = 0;
+  double total() const noexcept { return raycast + preprocess + track + integrate; }
+};
+
 struct ObjectFrameReport {
   bool tracked = false;
   bool fused = false;
@@ -83,7 +91,10 @@ struct ObjectFrameReport {
   std::string failure;  // why not tracked (or not fused; or why E's estimate was not taken)
   int pixels = 0;       // masked pixels of the frame
   double inlier_share = 0;
-  double gpu_ms = 0;    // preprocess + track + integrate of this frame (device time)
+  ObjectStageMs gpu;
+  // Wall-clock of the learner's frame less its device time: masks, contours, E's solves, and
+  // the waits for the device (ObjectLearner::observe).
+  double host_ms = 0;
 };
 
 struct TrackOptions {
@@ -121,6 +132,8 @@ class ObjectModel {
     std::vector<Eigen::Vector3d> outline;
   };
   Prediction predict(const Pose& world_from_camera);
+  // Device time of the ray casts predict() made since the last call (ms).
+  double take_raycast_ms() noexcept { return std::exchange(raycast_ms_, 0.0); }
   // Sets T_wi (re-acquiring an object that was lost: the next predict() looks for it there).
   void place(const Pose& world_from_object);
   // F at a known object pose (the object still where the model's frame was set: discovery's
@@ -173,6 +186,7 @@ class ObjectModel {
   PixelWindow window_;
   Pose predicted_object_from_camera_ = Pose::Identity();
   bool predicted_ = false;
+  double raycast_ms_ = 0;  // device time of the casts since take_raycast_ms()
   int frames_fused_ = 0;
 };
 

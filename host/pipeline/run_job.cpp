@@ -36,6 +36,7 @@
 #include "host/pipeline/model_box.h"
 #include "host/pipeline/motion_watch.h"
 #include "host/pipeline/object_report.h"
+#include "host/pipeline/object_stage_timings.h"
 #include "host/objects/object_learner.h"
 #include "host/pipeline/run_discovery.h"
 #include "host/pipeline/run_figures.h"
@@ -185,6 +186,7 @@ void run_loop(const RunOptions& o) {
   // (S_0 is not updated while things move) is in the window's first frame already.
   std::vector<std::string> outcome(candidates.size());
   std::vector<double> watch_ms, gamma_ms, learn_ms;
+  ObjectStageTimings learn_stages;  // per learned frame
   std::vector<int> healed_px;  // Gamma's motion pixels that each heal of S_0 took in
   nlohmann::json learned = nlohmann::json::array();
   std::vector<std::optional<RunFigure>> strongest(candidates.size());
@@ -244,7 +246,8 @@ void run_loop(const RunOptions& o) {
           // true pose and its box 1.6 cm off (standing: 1.8 mm, 3 mm).
           if (was_carried && !carried) learner->come_to_rest();
           was_carried = carried.has_value();
-          learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh, carried ? &*carried : nullptr);
+          learn_stages.add(
+              learner->observe({&f.depth_mm, &f.rgba, pose}, watch.robot_mask(), fresh, carried ? &*carried : nullptr));
           follower.update(learner->model().world_from_object());
           learn_ms.push_back(ms_since(l0));
         }
@@ -519,6 +522,7 @@ void run_loop(const RunOptions& o) {
                                                        {"gamma_gpu", summary_json(gamma_ms)},
                                                        {"learn_frame", summary_json(learn_ms)}}},
                                        {"per_object_frame_ms", summary_json(learn_ms)},
+                                       {"per_object_stage_ms", learn_stages.json()},
                                        {"stopped", lost ? nlohmann::json(*lost) : nlohmann::json(nullptr)},
                                        {"truth_note", "name_gt and surface_error_mm come from the simulator, for evaluation"}}
                             .dump(1) + "\n");

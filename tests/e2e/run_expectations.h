@@ -55,6 +55,11 @@ inline void expect_run(const std::filesystem::path& out, const RunExpectation& e
   EXPECT_TRUE(std::filesystem::exists(out / "figures" / "discovery_000000.png"));
 
   const auto report = read_json(out / "report.json");
+  // Where the learned frames spent their time: every stage ran (E not on the frames before the
+  // object moves), on the device and the host.
+  for (const char* stage : {"raycast", "preprocess", "track", "integrate", "host"}) {
+    EXPECT_GT(report["per_object_stage_ms"][stage]["mean"].get<double>(), 0.0) << stage << ": " << report.dump(1);
+  }
   std::set<std::string> learned;
   int within = 0;
   for (const auto& o : report["objects"]) {

@@ -47,6 +47,10 @@ TEST(BenchCli, ReportsEveryOperator) {
   }
   EXPECT_GT(rows[4]["median_ms"].get<double>(), rows[1]["median_ms"].get<double>());
   EXPECT_GT(report["learning"]["first_object_ms"].get<double>(), 0.0);
+  for (const char* stage : {"raycast", "preprocess", "track", "integrate", "host"}) {
+    EXPECT_GT(report["learning"]["first_object_stage_ms"][stage]["median"].get<double>(), 0.0) << stage;
+  }
+  EXPECT_NE(r.out.find("learn_1_stages"), std::string::npos);
   EXPECT_NE(r.out.find("learn_8_objects"), std::string::npos);
   // The baseline of the object's window: one object in whole frames (speed is not asserted here).
   EXPECT_GT(report["learning"]["one_object_whole_frames"]["median_ms"].get<double>(), 0.0);
