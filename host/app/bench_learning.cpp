@@ -82,13 +82,20 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
                            ObjectStageTimings* first_stages = nullptr) {
     WorkerPool pool(std::min(n, threads));
     std::deque<objects::ObjectLearner> learners;  // not movable (they own GPU streams)
+    // What Gamma would see while the robot pushes them: every object's footprint moved. A
+    // learner fuses an object that has not moved where it stands, without E; in a run E tracks
+    // it on every frame of its manipulation, and E is the learner's dearest stage.
+    cv::Mat1b moved(k.height, k.width, std::uint8_t{0});
     for (int i = 0; i < n; ++i) {
       const auto o = static_cast<std::size_t>(i) % scene.objects.size();  // 8 > 6 objects: some twice
       const OrientedBox box = object_box(scene.objects[o], state.object_poses[o]);
       learners.emplace_back(context, k, box, table, learner_config);
       const auto footprint = box_footprint(box, camera, k);
       cv::Mat1i label(k.height, k.width, 0);
-      if (footprint) label.setTo(1, *footprint);
+      if (footprint) {
+        label.setTo(1, *footprint);
+        moved.setTo(255, *footprint);
+      }
       learners.back().seed({{&views[0].depth_mm, &views[0].rgba, camera}}, {label}, 1);
     }
     std::vector<double> ms;
@@ -96,13 +103,14 @@ void bench_learning(engine::Context& context, int frames, nlohmann::json& report
       const SimFrame& v = views[static_cast<std::size_t>(f % 2)];
       const auto start = Clock::now();
       slam.view_frame(v.depth_mm, v.rgba, camera);
-      const MotionSegmentation motion = watch.observe(slam, state.robot);
+      // Gamma runs on every watched frame of a run; here the objects' motion is `moved`.
+      static_cast<void>(watch.observe(slam, state.robot));
       // Each learner records and submits its own command buffers: one object's GPU work runs
       // while another's host side reads back, solves and masks.
       std::vector<std::function<void()>> tasks;
       for (auto& l : learners) {
         tasks.emplace_back([&] {
-          const auto r = l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), motion.mask);
+          const auto r = l.observe({&v.depth_mm, &v.rgba, camera}, watch.robot_mask(), moved);
           if (first_stages && &l == &learners.front()) first_stages->add(r);
         });
       }
