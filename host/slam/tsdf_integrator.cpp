@@ -11,6 +11,7 @@ using engine::BindingType;
 
 constexpr auto kBuffer = BindingType::StorageBuffer;
 constexpr auto kTexels = BindingType::StorageTexelBuffer;
+constexpr std::uint32_t kPositiveInfinityBits = 0x7f800000u;
 
 std::uint64_t tile_count(const Intrinsics& k) {
   const auto tx = static_cast<std::uint64_t>((k.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
@@ -23,13 +24,14 @@ std::uint64_t tile_count(const Intrinsics& k) {
 TsdfIntegrator::TsdfIntegrator(engine::Context& context, const Intrinsics& intrinsics)
     : capacity_(intrinsics),
       intrinsics_(intrinsics),
-      tiles_(context, {&shaders::fusion_depth_tiles, {kTexels, kTexels, kBuffer, kTexels}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
-      cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
+      tiles_(context, {&shaders::fusion_depth_tiles, {kTexels, kTexels, kBuffer, kTexels, kBuffer}, sizeof(gpu::TsdfViewPush), {8, 8, 1}, {}}),
+      cull_(context, {&shaders::fusion_cull_bricks, {kBuffer, kBuffer, kBuffer, kBuffer}, sizeof(gpu::TsdfViewPush), {64, 1, 1}, {}}),
       brick_dispatch_(context, {&shaders::fusion_brick_dispatch, {kBuffer}, 0, {1, 1, 1}, {}}),
       // A workgroup per brick, an invocation per column of its voxels (integrate.comp).
       integrate_(context, {&shaders::fusion_integrate, {kTexels, kTexels, kTexels, kBuffer, kTexels, kBuffer, kTexels, kTexels},
                            sizeof(gpu::TsdfViewPush), {SLAMM_BRICK, SLAMM_BRICK, 1}, {}}),
-      tile_buffer_(context, tile_count(intrinsics) * 64, engine::MemoryIntent::DeviceLocal, "depth tiles") {}
+      tile_buffer_(context, tile_count(intrinsics) * 48, engine::MemoryIntent::DeviceLocal, "depth tiles"),  // 3 vec4
+      frame_bounds_(context, 8, engine::MemoryIntent::DeviceLocal, "depth tiles' frame bounds") {}
 
 void TsdfIntegrator::set_window(const Intrinsics& window) {
   check_window(window, capacity_, "fusion");
@@ -51,10 +53,14 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   s.time("integrate_cull", [&] {
     const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
     const auto tiles_y = static_cast<std::uint32_t>((intrinsics_.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
-    s.dispatch_2d(tiles_, {depth_texels, normal_texels, tile_buffer_, mask_texels}, push, tiles_x, tiles_y);
+    s.fill(frame_bounds_, kPositiveInfinityBits, 0, 4);
+    s.fill(frame_bounds_, 0u, 4, 4);
+    s.barrier();
+    s.dispatch_2d(tiles_, {depth_texels, normal_texels, tile_buffer_, mask_texels, frame_bounds_}, push, tiles_x, tiles_y);
     s.fill(list, 0u, 0, 16);
     s.barrier();
-    s.dispatch(cull_, {tile_buffer_, list, volume.brick_flags()}, push, engine::groups_for_count(volume.bricks(), 64));
+    s.dispatch(cull_, {tile_buffer_, list, volume.brick_flags(), frame_bounds_}, push,
+               engine::groups_for_count(volume.bricks(), 64));
     s.barrier();
     s.dispatch(brick_dispatch_, {list}, nullptr, 0, engine::Groups{1, 1, 1});
     s.barrier();

@@ -41,6 +41,7 @@ class TsdfIntegrator {
   engine::Kernel brick_dispatch_;
   engine::Kernel integrate_;
   engine::Buffer tile_buffer_;
+  engine::Buffer frame_bounds_;  // depth_tiles.comp's least front and most reach
 };
 
 }  // namespace slamm

@@ -22,8 +22,11 @@ layout(std430, binding = 1) buffer List { uint list[]; };
 // Brick flags: read, and a kept brick's is cleared here and set again by integrate.comp if it
 // still holds a surface after the frame.
 layout(std430, binding = 2) buffer Flags { uint flags[]; };
+// The frame's least front and most reach over all its tiles, as float bits (depth_tiles.comp).
+layout(std430, binding = 3) readonly buffer FrameBounds { uint frame_bounds[]; };
 
-// A brick covering more tiles than this is kept without looking at them (it is near the camera).
+// A brick covering more tiles than this is kept without looking at them (it is near the camera,
+// and the frame's bounds did not drop it).
 const uint kMaxTiles = 256;
 
 // Whether the brick (its corners in the camera frame) meets the slab of the tile's voxels along
@@ -73,6 +76,10 @@ bool keep(uvec3 brick, bool fuses_free_space) {
   if (lo.x > hi.x || lo.y > hi.y) return false;
   const uvec2 tile_lo = uvec2(lo) / SLAMM_DEPTH_TILE, tile_hi = uvec2(hi) / SLAMM_DEPTH_TILE;
   const uvec2 tile_count = (p.image_size + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE;
+  // Behind every pixel's reach, or (where free space is not fused) in front of every pixel's
+  // front, nothing is updated: this decides the bricks near the camera, over too many tiles to read.
+  if (z_min > uintBitsToFloat(frame_bounds[1])) return false;
+  if (!fuses_free_space && z_max + 1e-4 <= uintBitsToFloat(frame_bounds[0])) return false;
   if ((tile_hi.x - tile_lo.x + 1) * (tile_hi.y - tile_lo.y + 1) > kMaxTiles) return true;
   // Two bounds, each enough to drop the brick. Over all the tiles taken together: the nearest
   // front, the farthest depth and the most grazing normal, taken apart (a voxel's depth and

@@ -24,6 +24,11 @@ layout(binding = 0, r32f) uniform readonly imageBuffer depth;
 layout(binding = 1, rgba32f) uniform readonly imageBuffer normal;
 layout(std430, binding = 2) writeonly buffer Tiles { vec4 tiles[]; };
 layout(binding = 3, r32ui) uniform readonly uimageBuffer mask;
+// The whole frame's bounds, as float bits (non-negative floats order as their bits): the least
+// front (no less than 0: voxels behind the camera are not fused) and the most reach over its
+// tiles. Cleared by the host to +inf and 0. A brick over more tiles than culling reads (near the
+// camera) is judged by these.
+layout(std430, binding = 4) buffer FrameBounds { uint frame_bounds[]; };
 
 // Whether fusion may read pixel (x, y): the mask lets it or a neighbour through.
 bool readable(uint x, uint y) {
@@ -116,6 +121,8 @@ void main() {
     }
   }
   tiles[3 * t] = clusters;
+  atomicMin(frame_bounds[0], floatBitsToUint(max(min(clusters.x, clusters.z), 0.0)));
+  atomicMax(frame_bounds[1], floatBitsToUint(max(clusters.y, clusters.w)));
   tiles[3 * t + 1] = vec4(far, along, slab);
   tiles[3 * t + 2] = vec4(axis, 0.0);
 }

@@ -376,5 +376,45 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksBetweenANearSurfaceAndAFarOneBesideIt
   EXPECT_GT(across_step, 0) << "no kept brick straddles the step, so the test shows nothing";
 }
 
+TEST_F(TsdfFusionGpu, CullingDropsTheBricksNearTheCameraInFrontOfEverySurface) {
+  // A wall at 1.2 m and a volume reaching from 2 cm in front of the camera: bricks that near
+  // cover more of the image than culling reads tile by tile, and none of them holds a voxel the
+  // frame updates (the band starts at 1.2 m - 2 mu). Culling must drop them, by the frame's
+  // bounds.
+  TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.64, -0.64, 0.02)), 4.0, 100.0f};
+  TsdfVolume volume(context(), config);
+  const TsdfGrid before = volume.download(context());
+  const Image<float> depth(kW, kH, 1.2f);
+  const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
+  const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
+  const auto d = device_from(depth, "depth");
+  const auto nb = device_from(facing, "normals");
+  const auto c = device_from(rgba, "rgba");
+  engine::Stream s(context());
+  s.begin();
+  volume.clear(s);
+  s.barrier();
+  integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
+  s.submit_and_wait();
+  TsdfGrid cpu = before;
+  reference::integrate(cpu, depth, facing, rgba, nullptr, kK, Pose::Identity(), {});
+  const auto diff = compare(volume.download(context()), cpu, before);
+  EXPECT_GT(diff.changed, 0u);
+  EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
+  EXPECT_EQ(updated_outside_kept_bricks(volume, before, cpu), 0u);
+  const double side = SLAMM_BRICK * volume.voxel_size();
+  const auto kept = volume.kept_bricks(context());
+  const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
+  const int bricks = 64 / SLAMM_BRICK;
+  int in_front = 0;
+  for (std::uint32_t i = 0; i < kept; ++i) {
+    const auto id = static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE);
+    const double z_max = 0.02 + (id / (bricks * bricks) + 1) * side;
+    if (z_max < 1.2 - 2 * volume.truncation()) ++in_front;
+  }
+  EXPECT_EQ(in_front, 0) << "kept bricks in front of the wall's band";
+  EXPECT_GT(kept, 0u);
+}
+
 }  // namespace
 }  // namespace slamm
