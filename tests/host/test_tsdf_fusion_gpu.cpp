@@ -332,7 +332,6 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksBetweenANearSurfaceAndAFarOneBesideIt
   // covers taken together kept it), and still fuse every voxel the reference does.
   TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.6, -0.64, 0.5)), 4.0, 100.0f};
   TsdfVolume volume(context(), config);
-  const TsdfGrid before = volume.download(context());
   Image<float> depth(kW, kH, 1.7f);
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW / 2; ++x) depth.at(x, y) = 0.6f;
@@ -346,7 +345,9 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksBetweenANearSurfaceAndAFarOneBesideIt
   engine::Stream s(context());
   s.begin();
   volume.clear(s);
-  s.barrier();
+  s.submit_and_wait();
+  const TsdfGrid before = volume.download(context());  // all unobserved
+  s.begin();
   integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
   s.submit_and_wait();
   TsdfGrid cpu = before;
@@ -383,7 +384,6 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksNearTheCameraInFrontOfEverySurface) {
   // bounds.
   TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.64, -0.64, 0.02)), 4.0, 100.0f};
   TsdfVolume volume(context(), config);
-  const TsdfGrid before = volume.download(context());
   const Image<float> depth(kW, kH, 1.2f);
   const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
   const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
@@ -393,7 +393,9 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksNearTheCameraInFrontOfEverySurface) {
   engine::Stream s(context());
   s.begin();
   volume.clear(s);
-  s.barrier();
+  s.submit_and_wait();
+  const TsdfGrid before = volume.download(context());  // all unobserved
+  s.begin();
   integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
   s.submit_and_wait();
   TsdfGrid cpu = before;
