@@ -120,6 +120,30 @@ PlanesFrame random_planes(std::mt19937& rng, int width, int height, const Intrin
   return f;
 }
 
+// Voxels the reference updated in bricks the GPU's culling did not keep: culling's bounds must
+// hold every voxel, not merely nearly all (the comparison below allows a few voxels whose
+// projection falls within rounding of a pixel boundary to differ).
+std::size_t updated_outside_kept_bricks(engine::Context& context, const TsdfVolume& volume, const TsdfGrid& before,
+                                      const TsdfGrid& after) {
+  const auto kept = volume.kept_bricks(context);
+  const auto list = engine::download<std::uint32_t>(context, volume.brick_list(), 4 + kept);
+  std::vector<bool> is_kept(volume.bricks(), false);
+  for (std::uint32_t i = 0; i < kept; ++i) is_kept[list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE] = true;
+  const int n = after.n, bricks = n / SLAMM_BRICK;
+  std::size_t outside = 0;
+  for (int z = 0; z < n; ++z) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const std::size_t i = after.index(x, y, z);
+        if (after.weight[i] == before.weight[i] && after.tsdf[i] == before.tsdf[i]) continue;
+        const auto brick = static_cast<std::size_t>(((z / SLAMM_BRICK) * bricks + y / SLAMM_BRICK) * bricks + x / SLAMM_BRICK);
+        if (!is_kept[brick]) ++outside;
+      }
+    }
+  }
+  return outside;
+}
+
 class TsdfFusionGpu : public test::GpuTest {
  protected:
   std::mt19937 rng{test::fresh_seed()};
@@ -131,27 +155,34 @@ class TsdfFusionGpu : public test::GpuTest {
     return b;
   }
 
-  // Voxels the reference updated in bricks the GPU's culling did not keep: culling's bounds must
-  // hold every voxel, not merely nearly all (the comparison below allows a few voxels whose
-  // projection falls within rounding of a pixel boundary to differ).
-  std::size_t updated_outside_kept_bricks(const TsdfVolume& volume, const TsdfGrid& before, const TsdfGrid& after) {
+  // Fuses one frame of walls facing the camera into a cleared volume on both sides, checks the
+  // voxels against the reference (none updated in a dropped brick), and returns the ids of the
+  // bricks culling kept.
+  std::vector<int> fuse_walls(const TsdfVolume& volume, const Image<float>& depth) {
+    const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
+    const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
+    const auto d = device_from(depth, "depth");
+    const auto nb = device_from(facing, "normals");
+    const auto c = device_from(rgba, "rgba");
+    engine::Stream s(context());
+    s.begin();
+    volume.clear(s);
+    s.submit_and_wait();
+    const TsdfGrid before = volume.download(context());  // all unobserved
+    s.begin();
+    integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
+    s.submit_and_wait();
+    TsdfGrid cpu = before;
+    reference::integrate(cpu, depth, facing, rgba, nullptr, kK, Pose::Identity(), {});
+    const auto diff = compare(volume.download(context()), cpu, before);
+    EXPECT_GT(diff.changed, 0u);
+    EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
+    EXPECT_EQ(updated_outside_kept_bricks(context(), volume, before, cpu), 0u);
     const auto kept = volume.kept_bricks(context());
     const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
-    std::vector<bool> is_kept(volume.bricks(), false);
-    for (std::uint32_t i = 0; i < kept; ++i) is_kept[list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE] = true;
-    const int n = after.n, bricks = n / SLAMM_BRICK;
-    std::size_t outside = 0;
-    for (int z = 0; z < n; ++z) {
-      for (int y = 0; y < n; ++y) {
-        for (int x = 0; x < n; ++x) {
-          const std::size_t i = after.index(x, y, z);
-          if (after.weight[i] == before.weight[i] && after.tsdf[i] == before.tsdf[i]) continue;
-          const auto brick = static_cast<std::size_t>(((z / SLAMM_BRICK) * bricks + y / SLAMM_BRICK) * bricks + x / SLAMM_BRICK);
-          if (!is_kept[brick]) ++outside;
-        }
-      }
-    }
-    return outside;
+    std::vector<int> ids;
+    for (std::uint32_t i = 0; i < kept; ++i) ids.push_back(static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE));
+    return ids;
   }
 
   // Fuses two random frames into a random volume on both sides and compares. With a window,
@@ -204,7 +235,7 @@ class TsdfFusionGpu : public test::GpuTest {
       s.submit_and_wait();
       EXPECT_LT(volume.kept_bricks(context()), volume.bricks()) << "culling kept every brick";
       EXPECT_GT(volume.kept_bricks(context()), 0u);
-      EXPECT_EQ(updated_outside_kept_bricks(volume, cpu_before, cpu), 0u) << "culling dropped a brick the frame updates";
+      EXPECT_EQ(updated_outside_kept_bricks(context(), volume, cpu_before, cpu), 0u) << "culling dropped a brick the frame updates";
     }
     const TsdfGrid gpu = volume.download(context());
     const auto diff = compare(gpu, cpu, before);
@@ -331,40 +362,18 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksBetweenANearSurfaceAndAFarOneBesideIt
   // nothing this frame updates; culling must drop it (bounding a brick by all the tiles it
   // covers taken together kept it), and still fuse every voxel the reference does.
   TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.6, -0.64, 0.5)), 4.0, 100.0f};
-  TsdfVolume volume(context(), config);
+  const TsdfVolume volume(context(), config);
   Image<float> depth(kW, kH, 1.7f);
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW / 2; ++x) depth.at(x, y) = 0.6f;
   }
   static_assert((kW / 2) % SLAMM_DEPTH_TILE == 0, "the step must lie on a tile boundary");
-  const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
-  const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
-  const auto d = device_from(depth, "depth");
-  const auto nb = device_from(facing, "normals");
-  const auto c = device_from(rgba, "rgba");
-  engine::Stream s(context());
-  s.begin();
-  volume.clear(s);
-  s.submit_and_wait();
-  const TsdfGrid before = volume.download(context());  // all unobserved
-  s.begin();
-  integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
-  s.submit_and_wait();
-  TsdfGrid cpu = before;
-  reference::integrate(cpu, depth, facing, rgba, nullptr, kK, Pose::Identity(), {});
-  const auto diff = compare(volume.download(context()), cpu, before);
-  EXPECT_GT(diff.changed, 0u);
-  EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
-
   // Bricks wholly beyond the near wall's band (0.6 m + 2 mu: its voxels' depth may blend up to
   // mu) and wholly in front of the far wall's (1.7 m - 2 mu).
   const double mu = volume.truncation(), side = SLAMM_BRICK * volume.voxel_size();
-  const auto kept = volume.kept_bricks(context());
-  const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
   const int bricks = 64 / SLAMM_BRICK;
   int in_gap = 0, across_step = 0;
-  for (std::uint32_t i = 0; i < kept; ++i) {
-    const auto id = static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE);
+  for (const int id : fuse_walls(volume, depth)) {
     const int bx = id % bricks, bz = id / (bricks * bricks);
     const double z_min = 0.5 + bz * side, z_max = z_min + side;
     if (z_min > 0.6 + 2 * mu + 1e-3 && z_max < 1.7 - 2 * mu - 1e-3) ++in_gap;
@@ -383,39 +392,17 @@ TEST_F(TsdfFusionGpu, CullingDropsTheBricksNearTheCameraInFrontOfEverySurface) {
   // frame updates (the band starts at 1.2 m - 2 mu). Culling must drop them, by the frame's
   // bounds.
   TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.64, -0.64, 0.02)), 4.0, 100.0f};
-  TsdfVolume volume(context(), config);
-  const Image<float> depth(kW, kH, 1.2f);
-  const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
-  const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
-  const auto d = device_from(depth, "depth");
-  const auto nb = device_from(facing, "normals");
-  const auto c = device_from(rgba, "rgba");
-  engine::Stream s(context());
-  s.begin();
-  volume.clear(s);
-  s.submit_and_wait();
-  const TsdfGrid before = volume.download(context());  // all unobserved
-  s.begin();
-  integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
-  s.submit_and_wait();
-  TsdfGrid cpu = before;
-  reference::integrate(cpu, depth, facing, rgba, nullptr, kK, Pose::Identity(), {});
-  const auto diff = compare(volume.download(context()), cpu, before);
-  EXPECT_GT(diff.changed, 0u);
-  EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
-  EXPECT_EQ(updated_outside_kept_bricks(volume, before, cpu), 0u);
+  const TsdfVolume volume(context(), config);
   const double side = SLAMM_BRICK * volume.voxel_size();
-  const auto kept = volume.kept_bricks(context());
-  const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
   const int bricks = 64 / SLAMM_BRICK;
+  const auto kept = fuse_walls(volume, Image<float>(kW, kH, 1.2f));
   int in_front = 0;
-  for (std::uint32_t i = 0; i < kept; ++i) {
-    const auto id = static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE);
+  for (const int id : kept) {
     const double z_max = 0.02 + (id / (bricks * bricks) + 1) * side;
     if (z_max < 1.2 - 2 * volume.truncation()) ++in_front;
   }
   EXPECT_EQ(in_front, 0) << "kept bricks in front of the wall's band";
-  EXPECT_GT(kept, 0u);
+  EXPECT_FALSE(kept.empty());
 }
 
 }  // namespace
