@@ -155,25 +155,33 @@ class TsdfFusionGpu : public test::GpuTest {
     return b;
   }
 
+  // A frame of walls facing the camera at `depth`, one colour, on the host and the device.
+  struct WallFrame {
+    Image<std::uint32_t> rgba;
+    Image<glm::vec4> facing;  // the walls' normal
+    engine::Buffer d, nb, c;  // depth, normals, colour
+  };
+  WallFrame wall_frame(const Image<float>& depth) {
+    const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
+    const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
+    return {rgba, facing, device_from(depth, "depth"), device_from(facing, "normals"), device_from(rgba, "rgba")};
+  }
+
   // Fuses one frame of walls facing the camera into a cleared volume on both sides, checks the
   // voxels against the reference (none updated in a dropped brick), and returns the ids of the
   // bricks culling kept.
   std::vector<int> fuse_walls(const TsdfVolume& volume, const Image<float>& depth) {
-    const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
-    const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));
-    const auto d = device_from(depth, "depth");
-    const auto nb = device_from(facing, "normals");
-    const auto c = device_from(rgba, "rgba");
+    const WallFrame f = wall_frame(depth);
     engine::Stream s(context());
     s.begin();
     volume.clear(s);
     s.submit_and_wait();
     const TsdfGrid before = volume.download(context());  // all unobserved
     s.begin();
-    integrator.record(s, volume, d, nb, c, nullptr, Pose::Identity());
+    integrator.record(s, volume, f.d, f.nb, f.c, nullptr, Pose::Identity());
     s.submit_and_wait();
     TsdfGrid cpu = before;
-    reference::integrate(cpu, depth, facing, rgba, nullptr, kK, Pose::Identity(), {});
+    reference::integrate(cpu, depth, f.facing, f.rgba, nullptr, kK, Pose::Identity(), {});
     const auto diff = compare(volume.download(context()), cpu, before);
     EXPECT_GT(diff.changed, 0u);
     EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
@@ -303,12 +311,8 @@ TEST_F(TsdfFusionGpu, AFlatWallFusedTwiceCarvesFreeSpaceOnlyInBricksThatHoldItsS
   // time, the wall's bricks the second.
   TsdfVolumeConfig config{64, 1.28, Pose(Eigen::Translation3d(-0.64, -0.64, 0.5)), 4.0, 100.0f};
   TsdfVolume volume(context(), config);
-  const Image<float> depth(kW, kH, 1.0f);
-  const Image<std::uint32_t> rgba(kW, kH, 0xff204080u);
-  const Image<glm::vec4> facing(kW, kH, glm::vec4(0.0f, 0.0f, -1.0f, 1.0f));  // the wall's normal
-  const auto d = device_from(depth, "depth");
-  const auto nb = device_from(facing, "normals");
-  const auto c = device_from(rgba, "rgba");
+  const WallFrame f = wall_frame(Image<float>(kW, kH, 1.0f));
+  const auto& [rgba, facing, d, nb, c] = f;
   engine::Stream s(context());
   s.begin();
   volume.clear(s);
