@@ -44,13 +44,15 @@ bool in_slab(uint tile, vec2 slab, const vec3 corners[8]) {
 }
 
 bool keep(uvec3 brick, bool fuses_free_space) {
-  const float side = float(SLAMM_BRICK) * p.voxel_size;
   float z_min = 1e30, z_max = -1e30;
   vec2 lo = vec2(1e30), hi = vec2(-1e30);
   bool straddles = false;
-  vec3 corners[8];  // camera frame
+  // The corners of the hull of the brick's voxel centres (half a voxel inside its faces), in the
+  // camera frame: fusion updates voxel centres only, and the hull's bounds are tighter.
+  vec3 corners[8];
   for (int i = 0; i < 8; ++i) {
-    const vec3 corner = (vec3(brick) * float(SLAMM_BRICK) + 0.5 + vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1) * float(SLAMM_BRICK - 1)) * p.voxel_size;
+    const vec3 corner =
+        (vec3(brick) * float(SLAMM_BRICK) + 0.5 + vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1) * float(SLAMM_BRICK - 1)) * p.voxel_size;
     const vec3 c = transform_point(p.camera_from_volume, corner);
     corners[i] = c;
     z_min = min(z_min, c.z);
