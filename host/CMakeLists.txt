@@ -46,6 +46,7 @@ add_library(slamm_host STATIC
   pipeline/motion_watch.cpp
   pipeline/object_export.cpp
   pipeline/object_report.cpp
+  pipeline/object_stage_timings.cpp
   pipeline/run_figures.cpp
   pipeline/recorded_run.cpp
   pipeline/run_discovery.cpp
@@ -53,7 +54,6 @@ add_library(slamm_host STATIC
   pipeline/run_job.cpp
   pipeline/sim_bench.cpp
   pipeline/sim_job.cpp
-  pipeline/object_stage_timings.cpp
   pipeline/summary_json.cpp
   slam/icp_params.cpp
   slam/icp_reference.cpp

@@ -21,7 +21,6 @@ std::uint64_t ray_tiles(const Intrinsics& k) {
   return tx * ty;
 }
 
-constexpr std::uint32_t kPositiveInfinityBits = 0x7f800000u;
 constexpr auto kBuffer = engine::BindingType::StorageBuffer;
 constexpr auto kTexels = engine::BindingType::StorageTexelBuffer;
 
@@ -64,7 +63,7 @@ void Raycaster::record(engine::Stream& s, const TsdfVolume& volume, const Raycas
   s.time("raycast", [&] {
     if (skip_empty_bricks_) {
       const std::uint64_t tiles = ray_tiles(maps.intrinsics);
-      s.fill(maps.ray_ranges, kPositiveInfinityBits, 0, tiles * 4);
+      s.fill(maps.ray_ranges, SLAMM_POSITIVE_INFINITY_BITS, 0, tiles * 4);
       s.fill(maps.ray_ranges, 0u, tiles * 4, tiles * 4);
       s.barrier();
       s.dispatch(ranges_, {volume.brick_flags(), maps.ray_ranges}, push, engine::groups_for_count(volume.bricks(), 64));

@@ -11,7 +11,6 @@ using engine::BindingType;
 
 constexpr auto kBuffer = BindingType::StorageBuffer;
 constexpr auto kTexels = BindingType::StorageTexelBuffer;
-constexpr std::uint32_t kPositiveInfinityBits = 0x7f800000u;
 
 std::uint64_t tile_count(const Intrinsics& k) {
   const auto tx = static_cast<std::uint64_t>((k.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
@@ -53,7 +52,7 @@ void TsdfIntegrator::record(engine::Stream& s, const TsdfVolume& volume, const e
   s.time("integrate_cull", [&] {
     const auto tiles_x = static_cast<std::uint32_t>((intrinsics_.width + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
     const auto tiles_y = static_cast<std::uint32_t>((intrinsics_.height + SLAMM_DEPTH_TILE - 1) / SLAMM_DEPTH_TILE);
-    s.fill(frame_bounds_, kPositiveInfinityBits, 0, 4);
+    s.fill(frame_bounds_, SLAMM_POSITIVE_INFINITY_BITS, 0, 4);
     s.fill(frame_bounds_, 0u, 4, 4);
     s.barrier();
     s.dispatch_2d(tiles_, {depth_texels, normal_texels, tile_buffer_, mask_texels, frame_bounds_}, push, tiles_x, tiles_y);

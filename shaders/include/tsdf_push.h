@@ -56,6 +56,9 @@ SLAMM_CHECK_SIZE(TsdfViewPush, 112);
 // tighter its depth bounds (16x16 kept 9 % more bricks on 7-Scenes), but a brick reads every
 // tile it covers, and one covering more than 256 is kept unread (4x4 tiles kept more again).
 #define SLAMM_DEPTH_TILE 8
+// +inf as float bits, what the host clears a minimum of non-negative float bits (atomicMin in
+// a shader) to: ray_ranges.comp's nears, depth_tiles.comp's frame front.
+#define SLAMM_POSITIVE_INFINITY_BITS 0x7f800000u
 // Ray casting starts and stops each tile of 8x8 rays within the depths of the surface bricks
 // that cover it (shaders/raycast/ray_ranges.comp).
 #define SLAMM_RAY_TILE 8

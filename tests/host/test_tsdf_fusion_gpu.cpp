@@ -90,14 +90,14 @@ GridDiff compare(const TsdfGrid& gpu, const TsdfGrid& cpu, const TsdfGrid& befor
 // A frame of tilted planes, each over a vertical strip of the image, with their exact normals:
 // most seen at a grazing angle, where a tile's depths span several bricks while its voxels
 // lie in a thin slab around the plane (the slab culling bounds bricks by).
-struct PlanesFrame {
+struct DepthFrame {
   Image<float> depth;
   Image<glm::vec4> normals;
 };
 
-PlanesFrame random_planes(std::mt19937& rng, int width, int height, const Intrinsics& k) {
+DepthFrame random_planes(std::mt19937& rng, int width, int height, const Intrinsics& k) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  PlanesFrame f{Image<float>(width, height, 0.0f), Image<glm::vec4>(width, height, glm::vec4(0.0f))};
+  DepthFrame f{Image<float>(width, height, 0.0f), Image<glm::vec4>(width, height, glm::vec4(0.0f))};
   int x0 = 0;
   while (x0 < width) {
     const int x1 = std::min(width, x0 + 20 + static_cast<int>(u(rng) * 40));
@@ -120,15 +120,22 @@ PlanesFrame random_planes(std::mt19937& rng, int width, int height, const Intrin
   return f;
 }
 
+// The ids of the bricks the last fusion's culling kept.
+std::vector<int> kept_brick_ids(engine::Context& context, const TsdfVolume& volume) {
+  const auto kept = volume.kept_bricks(context);
+  const auto list = engine::download<std::uint32_t>(context, volume.brick_list(), 4 + kept);
+  std::vector<int> ids;
+  for (std::uint32_t i = 0; i < kept; ++i) ids.push_back(static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE));
+  return ids;
+}
+
 // Voxels the reference updated in bricks the GPU's culling did not keep: culling's bounds must
 // hold every voxel, not merely nearly all (the comparison below allows a few voxels whose
 // projection falls within rounding of a pixel boundary to differ).
 std::size_t updated_outside_kept_bricks(engine::Context& context, const TsdfVolume& volume, const TsdfGrid& before,
                                       const TsdfGrid& after) {
-  const auto kept = volume.kept_bricks(context);
-  const auto list = engine::download<std::uint32_t>(context, volume.brick_list(), 4 + kept);
   std::vector<bool> is_kept(volume.bricks(), false);
-  for (std::uint32_t i = 0; i < kept; ++i) is_kept[list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE] = true;
+  for (const int id : kept_brick_ids(context, volume)) is_kept[static_cast<std::size_t>(id)] = true;
   const int n = after.n, bricks = n / SLAMM_BRICK;
   std::size_t outside = 0;
   for (int z = 0; z < n; ++z) {
@@ -186,11 +193,7 @@ class TsdfFusionGpu : public test::GpuTest {
     EXPECT_GT(diff.changed, 0u);
     EXPECT_LE(diff.bad, diff.changed / 1000 + 1) << diff.bad << " voxels differ of " << diff.changed << " updated";
     EXPECT_EQ(updated_outside_kept_bricks(context(), volume, before, cpu), 0u);
-    const auto kept = volume.kept_bricks(context());
-    const auto list = engine::download<std::uint32_t>(context(), volume.brick_list(), 4 + kept);
-    std::vector<int> ids;
-    for (std::uint32_t i = 0; i < kept; ++i) ids.push_back(static_cast<int>(list[4 + i] & ~SLAMM_BRICK_FUSES_FREE_SPACE));
-    return ids;
+    return kept_brick_ids(context(), volume);
   }
 
   // Fuses two random frames into a random volume on both sides and compares. With a window,
@@ -212,14 +215,11 @@ class TsdfFusionGpu : public test::GpuTest {
     std::optional<engine::Buffer> mask_buffer;
     if (mask) mask_buffer.emplace(device_from(*mask, "mask"));
     for (int frame = 0; frame < 2; ++frame) {
-      auto depth = test::random_depth_m(rng, kW, kH);
+      DepthFrame seen = planes ? random_planes(rng, kW, kH, kK)
+                               : DepthFrame{test::random_depth_m(rng, kW, kH), test::random_normals(rng, kW, kH)};
+      Image<float>& depth = seen.depth;
+      const Image<glm::vec4>& normals = seen.normals;
       const auto rgba = test::random_rgba(rng, kW, kH);
-      auto normals = test::random_normals(rng, kW, kH);
-      if (planes) {
-        auto seen = random_planes(rng, kW, kH, kK);
-        depth = std::move(seen.depth);
-        normals = std::move(seen.normals);
-      }
       const Pose pose = world_from_camera * random_pose(rng, 0.02, 0.02);
       if (window) {
         for (int y = 0; y < kH; ++y) {
