@@ -63,7 +63,7 @@ struct ObjectModelConfig {
   int window_margin_px = 16;
   bool windowed = true;  // false: whole frames (the benchmark's baseline)
   IcpParams icp = object_icp_params();
-  PreprocessParams preprocess;
+  PreprocessParams preprocess{.sparse = true};  // the masked pixels in a window
   // The mesh keeps surface seen in more than this many frames: a table pixel just over the
   // height threshold, fused once or twice, is speckle around the object, not its surface
   // (faces seen only in discovery's ten frames are kept).

@@ -9,15 +9,18 @@ namespace {
 constexpr VkFormat kFloat = VK_FORMAT_R32_SFLOAT, kWord = VK_FORMAT_R32_UINT;
 
 // 16x8 = 128 invocations: a multiple of every subgroup size in use (8 on lavapipe, 32 on NVIDIA).
-engine::KernelDesc desc(const engine::SpirvCode& code, std::size_t inputs, std::size_t outputs) {
-  return {&code, engine::texel_inputs(inputs, outputs), sizeof(gpu::PreprocessPush), {16, 8, 1}, {}};
+engine::KernelDesc desc(const engine::SpirvCode& code, std::size_t inputs, std::size_t outputs,
+                        std::vector<engine::SpecConstant> constants = {}) {
+  return {&code, engine::texel_inputs(inputs, outputs), sizeof(gpu::PreprocessPush), {16, 8, 1}, std::move(constants)};
 }
 
 }  // namespace
 
-PreprocessKernels::PreprocessKernels(engine::Context& context)
+PreprocessKernels::PreprocessKernels(engine::Context& context, const PreprocessParams& params)
     : depth_to_metres_(context, desc(shaders::preprocess_depth_to_metres, 1, 1)),
-      bilateral_(context, desc(shaders::preprocess_bilateral, 1, 1)),
+      bilateral_(context, desc(shaders::preprocess_bilateral, 1, 1,
+                               {engine::SpecConstant::i32(3, params.radius),
+                                engine::SpecConstant::u32(4, params.sparse ? 1u : 0u)})),
       intensity_(context, desc(shaders::preprocess_intensity, 1, 1)),
       pyramid_down_(context, desc(shaders::preprocess_pyramid_down, 2, 2)),
       vertex_map_(context, desc(shaders::preprocess_vertex_map, 1, 1)),

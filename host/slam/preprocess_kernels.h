@@ -8,13 +8,16 @@
 #include "engine/context.h"
 #include "engine/kernel.h"
 #include "engine/stream.h"
+#include "host/slam/preprocess_params.h"
 #include "preprocess_push.h"
 
 namespace slamm {
 
 class PreprocessKernels {
  public:
-  explicit PreprocessKernels(engine::Context& context);
+  // The bilateral's half window and params.sparse are compiled into its kernel (bilateral.comp
+  // says why); the other kernels read their parameters from the push constants.
+  PreprocessKernels(engine::Context& context, const PreprocessParams& params);
 
   // Each records one dispatch over push.size (no barrier: the caller orders stages).
   void depth_to_metres(engine::Stream& s, const gpu::PreprocessPush& push,

@@ -40,7 +40,6 @@ gpu::PreprocessPush make_push(const PreprocessParams& params, const Intrinsics& 
   push.max_depth = params.max_depth;
   push.sigma_space = params.sigma_space;
   push.sigma_range = params.sigma_range;
-  push.radius = params.radius;
   push.depth_jump = params.depth_jump;
   push.normal_jump_ratio = params.normal_jump_ratio;
   return push;

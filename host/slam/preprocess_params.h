@@ -17,6 +17,9 @@ struct PreprocessParams {
   float depth_jump = 0.1f;          // metres, pyramid: children beyond this from the nearest drop out
   float normal_jump_ratio = 0.05f;  // a 5 % depth step between neighbours breaks a normal
   int levels = 3;
+  // Most pixels hold no depth (an object's frames: its masked pixels in a window): the bilateral
+  // filter then walks its window so as to skip runs without depth (bilateral.comp).
+  bool sparse = false;
 };
 
 // Throws std::invalid_argument naming the bad field.

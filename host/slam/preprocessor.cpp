@@ -28,7 +28,7 @@ Preprocessor::Preprocessor(engine::Context& context, const Intrinsics& intrinsic
     : capacity_(intrinsics),
       intrinsics_(intrinsics),
       params_(params),
-      kernels_(context),
+      kernels_(context, params),
       raw_upload_(context, packed_depth_bytes(pixels(intrinsics)), MemoryIntent::Upload, "raw depth upload"),
       rgba_upload_(context, pixels(intrinsics) * 4, MemoryIntent::Upload, "rgba upload"),
       raw_(device_buffer(context, packed_depth_bytes(pixels(intrinsics)), "raw depth")),

@@ -19,7 +19,7 @@ engine::Buffer level_buffer(engine::Context& c, const Intrinsics& k, std::uint64
 
 ReferencePyramid::ReferencePyramid(engine::Context& context, const Intrinsics& level0,
                                    const PreprocessParams& params)
-    : params_(params), kernels_(context), context_(context), capacity_(level0), window_(level0) {
+    : params_(params), kernels_(context, params), context_(context), capacity_(level0), window_(level0) {
   validate(params);
   if (params.levels != 3) {
     throw std::invalid_argument(fmt::format("reference pyramid: E tracks over 3 levels, not {}", params.levels));

@@ -16,7 +16,6 @@ struct PreprocessPush {
   float max_depth;          // metres; farther readings are invalid (0)
   float sigma_space;        // bilateral spatial sigma, pixels
   float sigma_range;        // bilateral range sigma, metres
-  int radius;               // bilateral half window, pixels
   float depth_jump;         // metres: pyramid children farther than this from the nearest are dropped
   float normal_jump_ratio;  // a neighbour whose depth differs by more than ratio*depth breaks a normal
 };
@@ -28,10 +27,9 @@ SLAMM_CHECK_OFFSET(PreprocessPush, min_depth, 36);
 SLAMM_CHECK_OFFSET(PreprocessPush, max_depth, 40);
 SLAMM_CHECK_OFFSET(PreprocessPush, sigma_space, 44);
 SLAMM_CHECK_OFFSET(PreprocessPush, sigma_range, 48);
-SLAMM_CHECK_OFFSET(PreprocessPush, radius, 52);
-SLAMM_CHECK_OFFSET(PreprocessPush, depth_jump, 56);
-SLAMM_CHECK_OFFSET(PreprocessPush, normal_jump_ratio, 60);
-SLAMM_CHECK_SIZE(PreprocessPush, 64);
+SLAMM_CHECK_OFFSET(PreprocessPush, depth_jump, 52);
+SLAMM_CHECK_OFFSET(PreprocessPush, normal_jump_ratio, 56);
+SLAMM_CHECK_SIZE(PreprocessPush, 60);
 
 // Pixels along x that one invocation of the bilateral filter writes (shaders/preprocess/bilateral.comp).
 #define SLAMM_BILATERAL_RUN 4u

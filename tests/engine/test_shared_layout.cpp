@@ -31,7 +31,7 @@ const Member kShared[] = {
     SLAMM_MEMBER(PreprocessPush, input_size),  SLAMM_MEMBER(PreprocessPush, depth_scale),
     SLAMM_MEMBER(PreprocessPush, min_depth),   SLAMM_MEMBER(PreprocessPush, max_depth),
     SLAMM_MEMBER(PreprocessPush, sigma_space), SLAMM_MEMBER(PreprocessPush, sigma_range),
-    SLAMM_MEMBER(PreprocessPush, radius),      SLAMM_MEMBER(PreprocessPush, depth_jump),
+    SLAMM_MEMBER(PreprocessPush, depth_jump),
     SLAMM_MEMBER(PreprocessPush, normal_jump_ratio),
     SLAMM_MEMBER(AffinePush, scale),           SLAMM_MEMBER(AffinePush, count),
     SLAMM_MEMBER(AddressPush, address),        SLAMM_MEMBER(AddressPush, count),

@@ -1,7 +1,10 @@
 // Every preprocess shader against its CPU reference (host/slam/preprocess_reference.cpp): on
 // fresh random input at a size that leaves partial workgroups, and the whole stage on real
 // Kinect frames. Outputs are poisoned first, so an element a kernel forgets to write fails.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -13,6 +16,7 @@
 #include "host/slam/preprocess_readback.h"
 #include "host/slam/preprocess_reference.h"
 #include "host/slam/preprocessor.h"
+#include "host/slam/scene_slam.h"
 #include "tests/support/compare.h"
 #include "tests/support/data.h"
 #include "tests/support/gpu_test.h"
@@ -43,8 +47,8 @@ bool normals_near(const glm::vec4& gpu, const glm::vec4& cpu, const glm::vec4& v
 
 class PreprocessGpu : public test::GpuTest {
  protected:
-  PreprocessKernels kernels{context()};
   PreprocessParams params;
+  PreprocessKernels kernels{context(), params};
   std::mt19937 rng{test::fresh_seed()};
 
   Buffer device(std::size_t bytes, const char* name) {
@@ -84,18 +88,42 @@ TEST_F(PreprocessGpu, DepthToMetresMatchesReference) {
   EXPECT_TRUE(test::images_match(gpu, reference::depth_to_metres(raw, params), test::scalar_near(kDepth)));
 }
 
+// The half window and the way it is walked are compiled into the kernel: the objects' (the
+// default window, 6, on sparse frames) and the scene's (3, SceneSlamConfig, dense), each way
+// against the reference.
 TEST_F(PreprocessGpu, BilateralMatchesReference) {
-  const auto depth = test::random_depth_m(rng, kW, kH);
-  Buffer in = device_from(depth, "depth");
-  Buffer out = device(depth.size() * 4, "filtered");
-  const auto push = make_push(params, {1, 1, 0, 0, kW, kH});
-  const auto gpu = run<float>(out, kW, kH, [&](auto& s) { kernels.bilateral(s, push, in, out); });
-  const auto cpu = reference::bilateral(depth, params);
-  EXPECT_TRUE(test::images_match(gpu, cpu, test::scalar_near(kDepth)));
-  // It is a smoother, not a copy: the output differs from the input where the input is valid.
-  std::size_t changed = 0;
-  for (std::size_t i = 0; i < depth.size(); ++i) changed += depth.pixels[i] > 0 && gpu.pixels[i] != depth.pixels[i];
-  EXPECT_GT(changed, depth.size() / 2);
+  const int scene = SceneSlamConfig{}.preprocess.radius;
+  for (const auto& [radius, sparse] : {std::pair{params.radius, true}, std::pair{params.radius, false},
+                                       std::pair{scene, false}, std::pair{scene, true}}) {
+    SCOPED_TRACE(fmt::format("radius {}, sparse {}", radius, sparse));
+    PreprocessParams with = params;
+    with.radius = radius;
+    with.sparse = sparse;
+    const PreprocessKernels compiled(context(), with);
+    // Valid only inside a random box, as an object's masked frames are: runs with no valid
+    // centre next to runs with some.
+    auto depth = test::random_depth_m(rng, kW, kH);
+    std::uniform_int_distribution<int> ux(0, kW / 2), uy(0, kH / 2);
+    const int x0 = ux(rng), y0 = uy(rng), x1 = x0 + kW / 3, y1 = y0 + kH / 3;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        if (x < x0 || x > x1 || y < y0 || y > y1) depth.at(x, y) = 0;
+      }
+    }
+    Buffer in = device_from(depth, "depth");
+    Buffer out = device(depth.size() * 4, "filtered");
+    const auto push = make_push(with, {1, 1, 0, 0, kW, kH});
+    const auto gpu = run<float>(out, kW, kH, [&](auto& s) { compiled.bilateral(s, push, in, out); });
+    const auto cpu = reference::bilateral(depth, with);
+    EXPECT_TRUE(test::images_match(gpu, cpu, test::scalar_near(kDepth)));
+    // It is a smoother, not a copy: the output differs from the input where the input is valid.
+    std::size_t valid = 0, changed = 0;
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      valid += depth.pixels[i] > 0;
+      changed += depth.pixels[i] > 0 && gpu.pixels[i] != depth.pixels[i];
+    }
+    EXPECT_GT(changed, valid / 2);
+  }
 }
 
 TEST_F(PreprocessGpu, IntensityMatchesReference) {
