@@ -22,13 +22,6 @@ uvec2 voxel_words(uint index) { return uvec2(tsdf_word(index), imageLoad(colour_
 // Whether voxel c lies outside a volume of n^3.
 bool outside_volume(ivec3 c, uint n) { return any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n))); }
 
-// Nearest voxel's tsdf (1 outside the volume or where unobserved): for the big marching steps.
-float tsdf_nearest(vec3 pos, uint n) {
-  const ivec3 c = ivec3(floor(pos));
-  if (outside_volume(c, n)) return 1.0;
-  return voxel_tsdf(tsdf_word(voxel_index(c, n))).x;
-}
-
 // voxel_index() is a sum of one part per axis (brick-major: a brick's index times its 512
 // voxels, plus the voxel's place in the brick), so the samples below, which read blocks of
 // voxels, compute each axis' parts once and each voxel's index with two additions: on

@@ -19,12 +19,18 @@
 
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer Voxels { uint v[]; };
 
-uint voxel_index(ivec3 c, uint n) {
+// Brick b's place among the (n / SLAMM_BRICK)^3 bricks (its flag's index, TsdfVolume::brick_flags).
+uint brick_index(uvec3 b, uint n) {
   const uint bricks = n / SLAMM_BRICK;
-  const uvec3 b = uvec3(c) / SLAMM_BRICK;
-  const uvec3 l = uvec3(c) % SLAMM_BRICK;
-  return ((b.z * bricks + b.y) * bricks + b.x) * SLAMM_BRICK_VOXELS +
-         (l.z * SLAMM_BRICK + l.y) * SLAMM_BRICK + l.x;
+  return (b.z * bricks + b.y) * bricks + b.x;
+}
+// Voxel c's place among its brick's voxels.
+uint voxel_in_brick(uvec3 c) {
+  const uvec3 l = c % SLAMM_BRICK;
+  return (l.z * SLAMM_BRICK + l.y) * SLAMM_BRICK + l.x;
+}
+uint voxel_index(ivec3 c, uint n) {
+  return brick_index(uvec3(c) / SLAMM_BRICK, n) * SLAMM_BRICK_VOXELS + voxel_in_brick(uvec3(c));
 }
 
 // Where voxel `index` of a volume of n^3 keeps its colour word (its tsdf word is v[index]).

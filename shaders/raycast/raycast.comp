@@ -89,16 +89,19 @@ void main() {
     while (t < t_end) {
       pos = origin + t * dir;
       const ivec3 cell = ivec3(floor(pos));
-      if (kSkipEmptyBricks && all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(p.n)))) {
+      const bool inside = !outside_volume(cell, p.n);
+      // The brick's index serves its flag and the index of the voxel the ray is in.
+      const uvec3 b = uvec3(cell) / SLAMM_BRICK;
+      const uint brick = brick_index(b, p.n);
+      if (kSkipEmptyBricks && inside) {
         // An empty region (32^3 voxels), else an empty brick, is crossed in one leap.
-        const uvec3 b = uvec3(cell) / SLAMM_BRICK;
         const uvec3 r = b / SLAMM_REGION_BRICKS;
         float box = 0.0;
         vec3 lo;
         if (imageLoad(flag_texels, int(region_flags + (r.z * regions + r.y) * regions + r.x)).x == 0u) {
           box = float(SLAMM_REGION_BRICKS * SLAMM_BRICK);
           lo = vec3(r) * box;
-        } else if (imageLoad(flag_texels, int((b.z * bricks + b.y) * bricks + b.x)).x == 0u) {
+        } else if (imageLoad(flag_texels, int(brick)).x == 0u) {
           box = float(SLAMM_BRICK);
           lo = vec3(b) * box;
         }
@@ -113,7 +116,10 @@ void main() {
           continue;
         }
       }
-      coarse = tsdf_nearest(pos, p.n);
+      // That voxel's tsdf, 1 outside the volume or where unobserved (index 0 stands in outside:
+      // every lane reads, see tsdf_sample.glsl).
+      const uint nearest = tsdf_word(inside ? brick * SLAMM_BRICK_VOXELS + voxel_in_brick(uvec3(cell)) : 0u);
+      coarse = inside ? voxel_tsdf(nearest).x : 1.0;
       if (coarse < 1.0) break;  // in the band: the outer loop samples here
       have_prev = false;
       t += max(1.0, 0.8 * mu_voxels) * per_voxel;  // the step below with coarse = 1
@@ -134,7 +140,7 @@ void main() {
     }
     // Far from the surface the tsdf bounds the distance to it; near it, one voxel at a time.
     // A known limit: a ray that enters the volume through a face inside a surface's band may
-    // have its first sample a rounding hair outside the face, where tsdf_nearest says free
+    // have its first sample a rounding hair outside the face, where the nearest voxel says free
     // space, and then leap over a surface 1-3 voxels inside unseen. Stepping one voxel outside
     // the volume fixes it, but moved the workbench's green book from 2.08 to 3.44 mm (session
     // 17), so it waits until that model is understood.
