@@ -67,6 +67,9 @@ Context::Context(const ContextOptions& options)
   if (!info_.subgroup_ballot) {
     throw UnsupportedError(fmt::format("{}: compute shaders lack subgroup ballot operations", info_.name));
   }
+  if (!info_.subgroup_shuffle_relative) {
+    throw UnsupportedError(fmt::format("{}: compute shaders lack relative subgroup shuffles", info_.name));
+  }
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
   queue_family_ = pick_compute_family(physical_, &timestamp_bits_);

@@ -9,7 +9,14 @@
 // invocation accumulates many pixels in registers, so the shared-memory reduction - costly on
 // lavapipe, where barriers are coroutine switches - runs once per workgroup, not per 128
 // pixels); each workgroup writes one row of partial sums, which the host adds in double.
+// The tree's last three steps run in the first subgroup's registers (subgroupShuffleDown) where
+// a subgroup holds at least 8 invocations: the same additions in the same order, three barriers
+// fewer (0.88-0.91 of a level-0 iteration on lavapipe, slamm bench on 7-Scenes, both kernels
+// alternating in one process). Adding each subgroup's terms with subgroupAdd first took 0.57-
+// 0.59, but in another order: the default run's figure then ended at 3.4 mm, its regrasp
+// dropped (session 27's note; the run is sensitive to any change of E's rounding).
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_shuffle_relative : require
 #include "slamm_workgroup.glsl"
 #include "icp_push.h"
 #include "tsdf_voxel.glsl"
@@ -134,13 +141,26 @@ void main() {
   }
   sums[28][lid] = t.count;
   barrier();
-  for (uint half_width = count / 2; half_width > 0; half_width /= 2) {
+  const uint in_registers = gl_SubgroupSize >= 8u ? 8u : 1u;  // the sums the tree leaves to shuffles
+  for (uint half_width = count / 2; half_width >= in_registers; half_width /= 2) {
     if (lid < half_width) {
       for (int k = 0; k < SLAMM_ICP_TERMS; ++k) sums[k][lid] += sums[k][lid + half_width];
     }
     barrier();
   }
-  if (lid < SLAMM_ICP_TERMS) {
-    partials[gl_WorkGroupID.x * SLAMM_ICP_TERMS + lid] = sums[lid][0];
+  if (in_registers == 1u) {
+    if (lid < SLAMM_ICP_TERMS) partials[gl_WorkGroupID.x * SLAMM_ICP_TERMS + lid] = sums[lid][0];
+    return;
+  }
+  // One subgroup reads the 8 sums by its lanes' own ids (which invocations form a subgroup is
+  // the device's choice).
+  if (gl_SubgroupID != 0u) return;
+  const uint lane = gl_SubgroupInvocationID;
+  for (int k = 0; k < SLAMM_ICP_TERMS; ++k) {
+    float s = lane < 8u ? sums[k][lane] : 0.0;
+    s += subgroupShuffleDown(s, 4u);
+    s += subgroupShuffleDown(s, 2u);
+    s += subgroupShuffleDown(s, 1u);
+    if (lane == 0u) partials[gl_WorkGroupID.x * SLAMM_ICP_TERMS + k] = s;
   }
 }
