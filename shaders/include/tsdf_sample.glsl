@@ -44,12 +44,12 @@ BlockParts block_parts(ivec3 first, uint n) {
                     axis_parts(first.y, SLAMM_BRICK_VOXELS * bricks, SLAMM_BRICK, n),
                     axis_parts(first.z, SLAMM_BRICK_VOXELS * bricks * bricks, SLAMM_BRICK * SLAMM_BRICK, n));
 }
+bool block_inside(BlockParts b, int i, int j, int k) { return b.x.inside[i] && b.y.inside[j] && b.z.inside[k]; }
 // The index of the block's voxel (i, j, k); 0 stands in outside the volume, so that no read
 // leaves it (lavapipe reads in every lane of a register, the ones a condition masks included).
 uint block_index(BlockParts b, int i, int j, int k) {
-  return b.x.inside[i] && b.y.inside[j] && b.z.inside[k] ? b.x.part[i] + b.y.part[j] + b.z.part[k] : 0u;
+  return block_inside(b, i, j, k) ? b.x.part[i] + b.y.part[j] + b.z.part[k] : 0u;
 }
-bool block_inside(BlockParts b, int i, int j, int k) { return b.x.inside[i] && b.y.inside[j] && b.z.inside[k]; }
 // The voxel's tsdf word (and colour word), 0 (never observed) outside the volume.
 uint block_tsdf_word(BlockParts b, int i, int j, int k) {
   const uint word = tsdf_word(block_index(b, i, j, k));
