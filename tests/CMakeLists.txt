@@ -95,11 +95,13 @@ slamm_test(test_run_interrupt "e2e,slow" e2e/test_run_interrupt.cpp)
 # one run of the loop in both of CI's builds. COST: started first, the short tests fill the
 # other core beside it.
 slamm_test(test_run_small_scene "e2e" e2e/test_run_small_scene.cpp PROPERTIES TIMEOUT 1500 COST 300)
+# A grasp that loses its object, in the whole loop (one figure, too slippery to hold): ~1.5 min.
+slamm_test(test_run_grasp_drop "e2e" e2e/test_run_grasp_drop.cpp PROPERTIES TIMEOUT 1500 COST 150)
 # The loop on a recorded sequence (slamm run --dataset / --bag): a 465-frame simulated demo.
 slamm_test(test_run_recorded "e2e,slow" e2e/test_run_recorded.cpp)
 # The whole loop on the second scene (assets/scenes/workbench.json).
 slamm_test(test_run_workbench "e2e,slow" e2e/test_run_workbench.cpp)
-foreach(t test_run_workbench test_run_interrupt test_run_small_scene)
+foreach(t test_run_workbench test_run_interrupt test_run_small_scene test_run_grasp_drop)
   target_compile_definitions(${t} PRIVATE SLAMM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 # The whole-loop runs on the full scenes take 10-20 minutes alone on lavapipe here (slow: CI
@@ -110,7 +112,8 @@ set_tests_properties(test_run_cli test_run_workbench test_run_interrupt test_run
 set_tests_properties(test_run_cli test_run_workbench PROPERTIES COST 600)
 set_tests_properties(test_run_recorded PROPERTIES COST 400)
 set_tests_properties(test_run_interrupt PROPERTIES COST 150)
-foreach(t test_mesh_files test_fuse_cli test_run_cli test_run_interrupt test_run_workbench test_run_small_scene)
+foreach(t test_mesh_files test_fuse_cli test_run_cli test_run_interrupt test_run_workbench test_run_small_scene
+          test_run_grasp_drop)
   target_compile_definitions(${t} PRIVATE
     SLAMM_NODE="${NODE}"
     SLAMM_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs")

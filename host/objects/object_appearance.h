@@ -40,6 +40,8 @@ class ObjectAppearance {
   cv::Mat1b segment(const Image<std::uint32_t>& rgba, const cv::Mat1b& silhouette, const cv::Mat1b& domain);
 
   const ColourHistograms& histograms() const noexcept { return histograms_; }
+  // Back to histograms learned before (ObjectLearner::roll_back).
+  void restore(const ColourHistograms& histograms) { histograms_ = histograms; }
 
  private:
   ObjectAppearanceConfig config_;

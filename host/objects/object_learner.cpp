@@ -118,6 +118,22 @@ bool ObjectLearner::still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b
   return at_rest_ = cv::countNonZero(touched) == 0;
 }
 
+void ObjectLearner::checkpoint() {
+  checkpoint_ = Checkpoint{model_.snapshot(), last_tracked_, std::nullopt};
+  if (appearance_) checkpoint_->histograms = appearance_->histograms();
+}
+
+int ObjectLearner::roll_back() {
+  if (!checkpoint_) throw std::logic_error("ObjectLearner::roll_back without a checkpoint");
+  const int undone = model_.frames_fused() - checkpoint_->model.frames_fused;
+  model_.restore(checkpoint_->model);
+  last_tracked_ = checkpoint_->last_tracked;
+  if (appearance_ && checkpoint_->histograms) appearance_->restore(*checkpoint_->histograms);
+  lost_streak_ = 0;
+  at_rest_ = true;
+  return undone;
+}
+
 ObjectFrameReport ObjectLearner::observe(const LearnerFrame& frame, const Image<std::uint32_t>& robot,
                                          const cv::Mat1b& moved, const Pose* guess) {
   const auto start = std::chrono::steady_clock::now();

@@ -93,6 +93,16 @@ class ObjectLearner {
   // began 8 degrees off.
   void come_to_rest() noexcept { at_rest_ = true; }
 
+  // A point to go back to (roll_back). A grasp that loses its object fuses the frames while
+  // the object slips out of the fingers where the hand holds it, not where the object is: on
+  // the default scene, 21 such frames took the figure's model from 1.47 to 3.44 mm. The slip
+  // begins before the fingers tell it, so a grasp that dropped its object is undone as a whole.
+  void checkpoint();
+  // Back to the last checkpoint(): the model's voxels and pose, what the histograms learned,
+  // where the object was last tracked; the object stands still there (come_to_rest). Returns
+  // how many fused frames were undone. Throws std::logic_error without a checkpoint.
+  int roll_back();
+
   const ObjectModel& model() const noexcept { return model_; }
   int frames_tracked() const noexcept { return frames_tracked_; }
   int reacquisitions() const noexcept { return reacquisitions_; }
@@ -141,6 +151,12 @@ class ObjectLearner {
   int frames_contour_aligned_ = 0;
   Pose last_tracked_ = Pose::Identity();  // T_wi when the object was last tracked (or seeded)
   std::map<std::string, int> lost_reasons_;
+  struct Checkpoint {
+    ObjectModel::Snapshot model;
+    Pose last_tracked;
+    std::optional<ColourHistograms> histograms;  // with appearance_
+  };
+  std::optional<Checkpoint> checkpoint_;
 };
 
 }  // namespace slamm::objects

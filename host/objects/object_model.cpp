@@ -115,6 +115,12 @@ void ObjectModel::use_window(const PixelWindow& window) {
   integrator_.set_window(k);
 }
 
+void ObjectModel::restore(const Snapshot& snapshot) {
+  volume_.upload(context_, snapshot.grid);
+  frames_fused_ = snapshot.frames_fused;
+  place(snapshot.world_from_object);  // the next track needs a prediction of the restored model
+}
+
 void ObjectModel::place(const Pose& world_from_object) {
   world_from_object_ = world_from_object;
   predicted_ = false;

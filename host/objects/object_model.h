@@ -156,6 +156,15 @@ class ObjectModel {
   Image<float> predicted_gray() const;
   int frames_fused() const noexcept { return frames_fused_; }
   TsdfGrid download() const { return volume_.download(context_); }
+  // What the model holds, to go back to: its voxels, T_wi and the frames fused into it.
+  // Blocking copies (a table-top object's volume is a few MB).
+  struct Snapshot {
+    TsdfGrid grid;
+    Pose world_from_object = Pose::Identity();
+    int frames_fused = 0;
+  };
+  Snapshot snapshot() const { return {download(), world_from_object_, frames_fused_}; }
+  void restore(const Snapshot& snapshot);
   // The model's surface in its own frame (marching cubes, config.mesh_min_weight and
   // mesh_min_component_share).
   Mesh mesh() const;

@@ -364,6 +364,7 @@ void run_loop(const RunOptions& o) {
   // One grasp of the kept object l and its watch. `box_in_object`: the box to plan on, in the
   // object's frame (nullopt: the model's own, below); set to the one planned on.
   enum class Held { held, unplanned, failed, dropped };
+  int frames_undone = 0;  // by the last grasp that dropped its object
   const auto grasp = [&](LearnedObject& l, const planning::GraspRequest& request, const char* which, Watched& w,
                          std::optional<planning::ObjectEstimate>& box_in_object) {
     const std::size_t i = l.candidate;
@@ -394,17 +395,21 @@ void run_loop(const RunOptions& o) {
                               now.T_world_object.translation().y(), now.T_world_object.translation().z(), now.extents.x(),
                               now.extents.y(), now.extents.z()));
     l.learner->come_to_rest();  // the last motion is over: the object stands until the fingers move it
+    l.learner->checkpoint();    // what it knows before these fingers touch it (a drop undoes the grasp)
     session.manipulate(now, others_than(i), RunSession::Manipulation::grasp, request);
     w = watch_manipulation(i, l.learner.get(), false, o.max_grasp_frames);
     if (session.last_plan_failure()) {
       progress.note(fmt::format("{} {}: {}", which, estimates[i].name, *session.last_plan_failure()));
       return Held::unplanned;
     }
-    // A dropped object is handled, not fatal: the arm stopped and let go, the model learned
-    // until then stays, and no other grasp follows (where the object fell, among what the
-    // other grasps were planned around, is not known).
+    // A dropped object is handled, not fatal: the arm stopped and let go, the model goes back
+    // to what it was before this grasp (the frames of the slip were fused where the hand held
+    // the object: ObjectLearner::checkpoint), and no other grasp follows (where the object
+    // fell, among what the other grasps were planned around, is not known).
     if (session.dropped()) {
-      progress.note(fmt::format("{} {}: dropped: {}; its model stays as it was", which, estimates[i].name, *session.dropped()));
+      frames_undone = l.learner->roll_back();
+      progress.note(fmt::format("{} {}: dropped: {}; its model is as it was before this grasp ({} fused frames undone)",
+                                which, estimates[i].name, *session.dropped(), frames_undone));
       return Held::dropped;
     }
     if (session.last_execution_failure()) {
@@ -423,7 +428,10 @@ void run_loop(const RunOptions& o) {
                         {"frames", w.frames}};
     if (h == Held::unplanned) j["detail"] = *session.last_plan_failure();
     if (h == Held::failed) j["detail"] = *session.last_execution_failure();
-    if (h == Held::dropped) j["detail"] = *session.dropped();
+    if (h == Held::dropped) {
+      j["detail"] = *session.dropped();
+      j["frames_undone"] = frames_undone;
+    }
     return j;
   };
   for (LearnedObject& l : kept) {

@@ -279,6 +279,46 @@ TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt
   EXPECT_TRUE(learner->model().world_from_object().isApprox(settled, 1e-12)) << "E ran on a box at rest again";
 }
 
+// A grasp that loses its object fuses the slip where the hand holds it; roll_back undoes the
+// grasp as a whole: the voxels as they were at the checkpoint (word for word), T_wi, the frames
+// fused, and the object at rest there again.
+TEST_F(ObjectModelGpu, RollingBackUndoesEveryFrameSinceTheCheckpoint) {
+  auto [rng, u, start, learner] = seeded_box(context());
+  EXPECT_THROW(learner->roll_back(), std::logic_error);
+  const Pose camera = still_camera(start);
+  const Frame at_rest = render(camera, start);
+  learner->checkpoint();
+  const TsdfGrid before = learner->model().download();
+  const int fused_before = learner->model().frames_fused();
+
+  // "Carried": the hand's guess puts the box a random 1-2 cm from where it lies, so E strays
+  // from the guide and each frame is fused at the guess, beside the true surface.
+  const Eigen::Vector3d off(0.01 + 0.01 * std::abs(u(rng)), 0.01 * u(rng), 0.005 * u(rng));
+  const Pose guess = Eigen::Translation3d(off) * learner->model().world_from_object();
+  int fused = 0;
+  for (int i = 0; i < 5; ++i) {
+    const auto report = learner->observe({&at_rest.depth, &at_rest.rgba, camera}, {}, {}, &guess);
+    fused += report.fused;
+  }
+  ASSERT_GT(fused, 0) << "nothing was fused to undo";
+  const TsdfGrid slipped = learner->model().download();
+  ASSERT_NE(slipped.tsdf, before.tsdf) << "the guided frames changed nothing";
+
+  EXPECT_EQ(learner->roll_back(), fused);
+  EXPECT_EQ(learner->model().frames_fused(), fused_before);
+  EXPECT_TRUE(learner->model().world_from_object().isApprox(Pose::Identity(), 1e-12)) << "T_wi not restored";
+  const TsdfGrid after = learner->model().download();
+  EXPECT_EQ(after.tsdf, before.tsdf);
+  EXPECT_EQ(after.weight, before.weight);
+  EXPECT_EQ(after.rgba, before.rgba);
+
+  // At rest where it was: fused there without E, and the ray cast sees the restored model.
+  const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0});
+  const auto report = learner->observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
+  EXPECT_TRUE(report.tracked && report.fused) << report.failure;
+  EXPECT_TRUE(learner->model().world_from_object().isApprox(Pose::Identity(), 1e-12)) << "E ran after the roll-back";
+}
+
 // A grid of vertices p(i, j), i along, j up, triangulated (for model_box: its normals).
 template <typename Vertex>
 Mesh grid_mesh(int along, int up, Vertex vertex) {
