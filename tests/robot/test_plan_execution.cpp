@@ -223,6 +223,7 @@ TEST(PlanExecution, TheFigureIsPutBackAndGraspedAgainAcrossTheFirstGrip) {
   const Eigen::Vector3d closed_along = held.T_world_base.linear() * first.plan().grasp->grasp.linear().col(1);
   const PlanOutcome second = plan_figure(robot, scene, {.closing_across = closed_along});
   ASSERT_TRUE(second.ok()) << to_string(second.failure().reason) << ": " << second.failure().detail;
+  ASSERT_EQ(second.plan().kind, PlanKind::grasp) << "the planner fell back to a poke";
   const Eigen::Vector3d closes_along = held.T_world_base.linear() * second.plan().grasp->grasp.linear().col(1);
   const double across = std::acos(std::abs(closes_along.dot(closed_along))) * 180 / std::numbers::pi;
   std::printf("[ measure  ] the second grasp closes %.0f deg from the first (%s)\n", across,
