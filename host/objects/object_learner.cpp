@@ -130,7 +130,7 @@ int ObjectLearner::roll_back() {
   last_tracked_ = checkpoint_->last_tracked;
   if (appearance_ && checkpoint_->histograms) appearance_->restore(*checkpoint_->histograms);
   lost_streak_ = 0;
-  at_rest_ = true;
+  come_to_rest();
   return undone;
 }
 

@@ -312,7 +312,7 @@ TEST_F(ObjectModelGpu, RollingBackUndoesEveryFrameSinceTheCheckpoint) {
   EXPECT_EQ(after.weight, before.weight);
   EXPECT_EQ(after.rgba, before.rgba);
 
-  // At rest where it was: fused there without E, and the ray cast sees the restored model.
+  // At rest where it was: the restored model is predicted and the frame fused there, without E.
   const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0});
   const auto report = learner->observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
   EXPECT_TRUE(report.tracked && report.fused) << report.failure;
