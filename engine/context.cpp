@@ -67,8 +67,8 @@ Context::Context(const ContextOptions& options)
   if (!info_.subgroup_ballot) {
     throw UnsupportedError(fmt::format("{}: compute shaders lack subgroup ballot operations", info_.name));
   }
-  if (!info_.subgroup_shuffle_relative) {
-    throw UnsupportedError(fmt::format("{}: compute shaders lack relative subgroup shuffles", info_.name));
+  if (!info_.subgroup_arithmetic) {
+    throw UnsupportedError(fmt::format("{}: compute shaders lack subgroup arithmetic operations", info_.name));
   }
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 

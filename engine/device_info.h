@@ -41,8 +41,8 @@ struct DeviceInfo {
   // Subgroup elect and broadcast in compute shaders: where all lanes read the same word, one
   // loads it and broadcasts it (integrate.comp, sim/render.comp).
   bool subgroup_ballot = false;
-  // Relative shuffles in compute shaders: the last steps of E's reductions (icp_reduce.comp).
-  bool subgroup_shuffle_relative = false;
+  // Subgroup reductions (subgroupAdd) in compute shaders: E's workgroup sums (icp_reduce.comp).
+  bool subgroup_arithmetic = false;
   std::vector<MemoryHeap> heaps;
 
   std::string api_version_string() const;

@@ -6,17 +6,17 @@
 // photometric r_p = I_r(pi(q)) - I_l(u) (bilinear), each scaled and Huber-weighted. Jacobians
 // for T <- exp(xi) T, xi = (v, w): J_g = [n_r, q x n_r], J_p = [g, q x g] with
 // g = J_pi(q)^T grad I_r. A fixed number of 1-D workgroups strides over the image (each
-// invocation accumulates many pixels in registers, so the shared-memory reduction - costly on
-// lavapipe, where barriers are coroutine switches - runs once per workgroup, not per 128
-// pixels); each workgroup writes one row of partial sums, which the host adds in double.
-// The tree's last three steps run in the first subgroup's registers (subgroupShuffleDown) where
-// a subgroup holds at least 8 invocations: the same additions in the same order, three barriers
-// fewer (0.88-0.91 of a level-0 iteration on lavapipe, slamm bench on 7-Scenes, both kernels
-// alternating in one process). Adding each subgroup's terms with subgroupAdd first took 0.57-
-// 0.59, but in another order: the default run's figure then ended at 3.4 mm, its regrasp
-// dropped (session 27's note; the run is sensitive to any change of E's rounding).
+// invocation accumulates many pixels in registers, so the workgroup's reduction runs once per
+// workgroup, not per 128 pixels); each workgroup writes one row of partial sums, which the host
+// adds in double. The workgroup's reduction adds each subgroup's terms first (subgroupAdd, in
+// registers), then, after its one barrier, the subgroups' sums. A tree over shared memory took
+// seven barriers (coroutine switches on lavapipe), about half of a level-0 iteration there; with
+// this a level-0 iteration takes 0.57-0.59 of the time it took with the tree (slamm bench, one
+// 7-Scenes frame, both kernels alternating in one process). It works for any subgroup size, so there is no fallback path.
+// It adds in another order than the tree did, and the default run's regrasp of the figure,
+// which holds or slips by luck (README), slips with it.
 #extension GL_GOOGLE_include_directive : require
-#extension GL_KHR_shader_subgroup_shuffle_relative : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "slamm_workgroup.glsl"
 #include "icp_push.h"
 #include "tsdf_voxel.glsl"
@@ -32,8 +32,8 @@ layout(binding = 4, rgba32f) uniform readonly imageBuffer ref_normal;
 layout(binding = 5, r32f) uniform readonly imageBuffer ref_intensity_texels;
 layout(std430, binding = 6) writeonly buffer Partials { float partials[]; };
 
-// Workgroups are at most 256 invocations (the host uses 16 x 8).
-shared float sums[SLAMM_ICP_TERMS][256];
+// One sum per subgroup and term: a slot per invocation, for subgroups of any size.
+shared float sums[SLAMM_ICP_TERMS][kLocalX];
 
 float ref_intensity(uint i) { return imageLoad(ref_intensity_texels, int(i)).x; }
 
@@ -132,35 +132,22 @@ void main() {
     }
   }
 
-  // Tree reduction of the workgroup's terms in shared memory.
-  const uint lid = gl_LocalInvocationIndex;
-  const uint count = kLocalX;
+  // The subgroup's sums, stored by one of its invocations; then the first subgroup adds them.
   const vec4 rows[7] = vec4[7](t.s0, t.s1, t.s2, t.s3, t.s4, t.s5, t.s6);
   for (int v = 0; v < 7; ++v) {
-    for (int c = 0; c < 4; ++c) sums[4 * v + c][lid] = rows[v][c];
-  }
-  sums[28][lid] = t.count;
-  barrier();
-  const uint in_registers = gl_SubgroupSize >= 8u ? 8u : 1u;  // the sums the tree leaves to shuffles
-  for (uint half_width = count / 2; half_width >= in_registers; half_width /= 2) {
-    if (lid < half_width) {
-      for (int k = 0; k < SLAMM_ICP_TERMS; ++k) sums[k][lid] += sums[k][lid + half_width];
+    const vec4 r = subgroupAdd(rows[v]);
+    if (subgroupElect()) {
+      for (int c = 0; c < 4; ++c) sums[4 * v + c][gl_SubgroupID] = r[c];
     }
-    barrier();
   }
-  if (in_registers == 1u) {
-    if (lid < SLAMM_ICP_TERMS) partials[gl_WorkGroupID.x * SLAMM_ICP_TERMS + lid] = sums[lid][0];
-    return;
-  }
-  // One subgroup reads the 8 sums by its lanes' own ids (which invocations form a subgroup is
-  // the device's choice).
+  const float count = subgroupAdd(t.count);
+  if (subgroupElect()) sums[28][gl_SubgroupID] = count;
+  barrier();
   if (gl_SubgroupID != 0u) return;
-  const uint lane = gl_SubgroupInvocationID;
   for (int k = 0; k < SLAMM_ICP_TERMS; ++k) {
-    float s = lane < 8u ? sums[k][lane] : 0.0;
-    s += subgroupShuffleDown(s, 4u);
-    s += subgroupShuffleDown(s, 2u);
-    s += subgroupShuffleDown(s, 1u);
-    if (lane == 0u) partials[gl_WorkGroupID.x * SLAMM_ICP_TERMS + k] = s;
+    float x = 0.0;
+    for (uint j = gl_SubgroupInvocationID; j < gl_NumSubgroups; j += gl_SubgroupSize) x += sums[k][j];
+    const float r = subgroupAdd(x);
+    if (subgroupElect()) partials[gl_WorkGroupID.x * SLAMM_ICP_TERMS + k] = r;
   }
 }
