@@ -119,7 +119,7 @@ bool ObjectLearner::still_untouched(const cv::Mat1b& silhouette, const cv::Mat1b
 }
 
 void ObjectLearner::checkpoint() {
-  checkpoint_ = Checkpoint{model_.snapshot(), last_tracked_, std::nullopt};
+  checkpoint_ = Checkpoint{model_.snapshot(), last_tracked_, std::nullopt, last_mask_.clone()};
   if (appearance_) checkpoint_->histograms = appearance_->histograms();
 }
 
@@ -128,6 +128,7 @@ int ObjectLearner::roll_back() {
   const int undone = model_.frames_fused() - checkpoint_->model.frames_fused;
   model_.restore(checkpoint_->model);
   last_tracked_ = checkpoint_->last_tracked;
+  last_mask_ = checkpoint_->last_mask.clone();
   if (appearance_ && checkpoint_->histograms) appearance_->restore(*checkpoint_->histograms);
   lost_streak_ = 0;
   come_to_rest();

@@ -99,7 +99,8 @@ class ObjectLearner {
   // begins before the fingers tell it, so a grasp that dropped its object is undone as a whole.
   void checkpoint();
   // Back to the last checkpoint(): the model's voxels and pose, what the histograms learned,
-  // where the object was last tracked; the object stands still there (come_to_rest). Returns
+  // where the object was last tracked and the last frame's mask (last_mask: the slip's masks
+  // are not the model's); the object stands still there (come_to_rest). Returns
   // how many fused frames were undone. Throws std::logic_error without a checkpoint.
   int roll_back();
 
@@ -155,6 +156,7 @@ class ObjectLearner {
     ObjectModel::Snapshot model;
     Pose last_tracked;
     std::optional<ColourHistograms> histograms;  // with appearance_
+    cv::Mat1b last_mask;  // the last frame's object pixels: a figure of the model pairs them with that frame
   };
   std::optional<Checkpoint> checkpoint_;
 };

@@ -474,7 +474,14 @@ void run_loop(const RunOptions& o) {
       // has grown from the carried views (the default scene's figure 48 -> 51 mm wide, which
       // left the open fingers 1 mm less room each side).
       const Eigen::Vector3d closing = l.learner->model().world_from_object().linear() * *w.closing_in_object;
-      result["regrasp"] = outcome_json(grasp(l, {.closing_across = closing}, "regrasp", w, box), w);
+      Watched again;
+      const Held second = grasp(l, {.closing_across = closing}, "regrasp", again, box);
+      result["regrasp"] = outcome_json(second, again);
+      // Rolled back, the learner's last mask is the first grasp's last frame's again: its
+      // tracking figure goes over that frame, not over the table after the object fell. The
+      // truth is what it is now: the model no longer knows where the object lies.
+      if (second == Held::dropped) again.last_live = w.last_live;
+      w = std::move(again);
       measured_now("regrasp");
     }
     const nlohmann::json before = learned[l.report];

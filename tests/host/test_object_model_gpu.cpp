@@ -247,6 +247,7 @@ TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt
   const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0}), moving(kK.height, kK.width, std::uint8_t{255});
   const Frame at_rest = render(camera, start);
   const int fused_before = learner->model().frames_fused();
+  const cv::Mat1b mask_before = learner->last_mask().clone();
   for (int i = 0; i < 4; ++i) {
     const auto report = learner->observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
     EXPECT_TRUE(report.tracked && report.fused) << report.failure;
@@ -281,7 +282,7 @@ TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt
 
 // A grasp that loses its object fuses the slip where the hand holds it; roll_back undoes the
 // grasp as a whole: the voxels as they were at the checkpoint (word for word), T_wi, the frames
-// fused, and the object at rest there again.
+// fused, the last mask (what a figure of the model shows), and the object at rest there again.
 TEST_F(ObjectModelGpu, RollingBackUndoesEveryFrameSinceTheCheckpoint) {
   auto [rng, u, start, learner] = seeded_box(context());
   EXPECT_THROW(learner->roll_back(), std::logic_error);
@@ -290,6 +291,7 @@ TEST_F(ObjectModelGpu, RollingBackUndoesEveryFrameSinceTheCheckpoint) {
   learner->checkpoint();
   const TsdfGrid before = learner->model().download();
   const int fused_before = learner->model().frames_fused();
+  const cv::Mat1b mask_before = learner->last_mask().clone();
 
   // "Carried": the hand's guess puts the box a random 1-2 cm from where it lies, so E strays
   // from the guide and each frame is fused at the guess, beside the true surface.
@@ -303,6 +305,10 @@ TEST_F(ObjectModelGpu, RollingBackUndoesEveryFrameSinceTheCheckpoint) {
   ASSERT_GT(fused, 0) << "nothing was fused to undo";
   const TsdfGrid slipped = learner->model().download();
   ASSERT_NE(slipped.tsdf, before.tsdf) << "the guided frames changed nothing";
+  const auto same_mask = [](const cv::Mat1b& a, const cv::Mat1b& b) {
+    return a.size() == b.size() && (a.empty() || cv::countNonZero(a != b) == 0);
+  };
+  ASSERT_FALSE(same_mask(learner->last_mask(), mask_before)) << "the guided frames' masks are the checkpoint's";
 
   EXPECT_EQ(learner->roll_back(), fused);
   EXPECT_EQ(learner->model().frames_fused(), fused_before);
@@ -311,6 +317,7 @@ TEST_F(ObjectModelGpu, RollingBackUndoesEveryFrameSinceTheCheckpoint) {
   EXPECT_EQ(after.tsdf, before.tsdf);
   EXPECT_EQ(after.weight, before.weight);
   EXPECT_EQ(after.rgba, before.rgba);
+  EXPECT_TRUE(same_mask(learner->last_mask(), mask_before)) << "the last mask is the slip's";
 
   // At rest where it was: the restored model is predicted and the frame fused there, without E.
   const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0});
