@@ -23,7 +23,9 @@ struct RunExpectation {
   double worst_mm = 10;                          // no model beyond this
   // With --grasp: the object that was grasped, held to the end and turned before the camera,
   // and the least share of its four sides and of its whole surface (the bottom aside) that its
-  // model covers (surface_coverage); with `regrasped`, put back and grasped again, held too.
+  // model covers (surface_coverage); with `regrasped`, put back and grasped again: that grasp
+  // holds, or the object slips out and what the slip fused is undone (README: whether the
+  // regrasp holds turns on rounding in E and F).
   std::string grasped;
   double grasped_least_side = 0;
   double grasped_coverage = 0;
@@ -78,13 +80,19 @@ inline void expect_run(const std::filesystem::path& out, const RunExpectation& e
       EXPECT_GE(o["surface_coverage"]["all"].get<double>(), expected.grasped_coverage) << o.dump(1);
       EXPECT_TRUE(o["surface_coverage"].contains("bottom")) << o.dump(1);
       if (expected.regrasped) {
-        EXPECT_EQ(o["grasp"]["regrasp"]["result"], "held") << o.dump(1);
+        const auto& regrasp = o["grasp"]["regrasp"];
+        const std::string result = regrasp["result"];
+        EXPECT_TRUE(result == "held" || result == "dropped") << o.dump(1);
         // What each phase left of the model: the poke's, the grasp's and the regrasp's.
         ASSERT_EQ(o["phases"].size(), 3u) << o.dump(1);
         EXPECT_EQ(o["phases"][0]["after"], "poke");
         EXPECT_EQ(o["phases"][1]["after"], "grasp");
         EXPECT_EQ(o["phases"][2]["after"], "regrasp");
         EXPECT_EQ(o["phases"][2]["surface_error_mm"], o["surface_error_mm"]) << "the last phase is the model";
+        if (result == "dropped") {
+          EXPECT_TRUE(regrasp.contains("frames_undone")) << o.dump(1);
+          EXPECT_EQ(o["phases"][2]["frames_fused"], o["phases"][1]["frames_fused"]) << "the slip is undone";
+        }
       }
       EXPECT_LE(e, 3.0) << o.dump(1);
     }
