@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -80,8 +82,17 @@ void CommandQueue::expand_plan(int frame, const Step& s) {
       plan.kind != planning::PlanKind::grasp || !request.grasp.show_underside ? ""
       : plan.underside_facing_deg            ? fmt::format(", its underside shown {:.0f} deg from the line of sight", *plan.underside_facing_deg)
                                              : ", its underside out of reach";
-  std::fprintf(stdout, "%s: %s with the %s arm, %.1f s%s (planned in %.0f ms)\n", s.label.c_str(),
-               planning::to_string(plan.kind), robot::to_string(plan.arm), plan.duration(), underside.c_str(), ms);
+  // Which way the fingers close (yaw in the robot's base frame, modulo 180 degrees): what
+  // decides whether a round object's grasp holds (README: the figure's goggles).
+  std::string closing;
+  if (plan.kind == planning::PlanKind::grasp && plan.grasp) {
+    const Eigen::Vector3d y = plan.grasp->grasp.linear().col(1);
+    const double yaw = std::atan2(y.y(), y.x()) * 180 / std::numbers::pi;
+    closing = fmt::format(" ({}, closing along {:.0f} deg)", plan.grasp->label, std::fmod(yaw + 360, 180.0));
+  }
+  std::fprintf(stdout, "%s: %s%s with the %s arm, %.1f s%s (planned in %.0f ms)\n", s.label.c_str(),
+               planning::to_string(plan.kind), closing.c_str(), robot::to_string(plan.arm), plan.duration(),
+               underside.c_str(), ms);
   std::fflush(stdout);
   record(frame, s.label, fmt::format("planned: {} with the {} arm, {:.2f} s", planning::to_string(plan.kind),
                                      robot::to_string(plan.arm), plan.duration()));
