@@ -12,9 +12,9 @@
 // registers), then, after its one barrier, the subgroups' sums. A tree over shared memory took
 // seven barriers (coroutine switches on lavapipe), about half of a level-0 iteration there; with
 // this a level-0 iteration takes 0.57-0.59 of the time it took with the tree (slamm bench, one
-// 7-Scenes frame, both kernels alternating in one process). It works for any subgroup size, so there is no fallback path.
-// It adds in another order than the tree did, and the default run's regrasp of the figure,
-// which holds or slips by luck (README), slips with it.
+// 7-Scenes frame, both kernels alternating in one process). It works for any subgroup size, so
+// there is no fallback path. It adds in another order than the tree did, and the default run's
+// regrasp of the figure, which holds or slips by luck (README), slips with it.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "slamm_workgroup.glsl"
