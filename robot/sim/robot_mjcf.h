@@ -61,7 +61,8 @@ struct RobotPhysicsOptions {
   // the 20 N squeeze 0.1 N m): the figure then stays in the fingers upside down
   // (PlanExecution.AFigureTurnedUpsideDownStaysOnlyInFingersThatResistTorsion). The default
   // stays 3: with 4, the default scene's second grasp, across the figure's goggles, let it slip
-  // out, and the loop's numbers were all measured with 3.
+  // out (again in session 29, with either order of E's sums), and the loop's numbers were all
+  // measured with 3.
   int finger_condim = 3;
 };
 
