@@ -247,7 +247,6 @@ TEST_F(ObjectModelGpu, AnUntouchedObjectIsFusedWhereItStandsUntilMotionReachesIt
   const cv::Mat1b still(kK.height, kK.width, std::uint8_t{0}), moving(kK.height, kK.width, std::uint8_t{255});
   const Frame at_rest = render(camera, start);
   const int fused_before = learner->model().frames_fused();
-  const cv::Mat1b mask_before = learner->last_mask().clone();
   for (int i = 0; i < 4; ++i) {
     const auto report = learner->observe({&at_rest.depth, &at_rest.rgba, camera}, {}, still);
     EXPECT_TRUE(report.tracked && report.fused) << report.failure;
