@@ -87,8 +87,8 @@ void CommandQueue::expand_plan(int frame, const Step& s) {
   std::string closing;
   if (plan.kind == planning::PlanKind::grasp && plan.grasp) {
     const Eigen::Vector3d y = plan.grasp->grasp.linear().col(1);
-    const double yaw = std::atan2(y.y(), y.x()) * 180 / std::numbers::pi;
-    closing = fmt::format(" ({}, closing along {:.0f} deg)", plan.grasp->label, std::fmod(yaw + 360, 180.0));
+    const long yaw = std::lround(std::atan2(y.y(), y.x()) * 180 / std::numbers::pi);  // -180..180
+    closing = fmt::format(" ({}, closing along {} deg)", plan.grasp->label, (yaw + 360) % 180);
   }
   std::fprintf(stdout, "%s: %s%s with the %s arm, %.1f s%s (planned in %.0f ms)\n", s.label.c_str(),
                planning::to_string(plan.kind), closing.c_str(), robot::to_string(plan.arm), plan.duration(),
