@@ -25,7 +25,9 @@
 //                           (live frame, motion regions, Gamma's contours, its footprint); per
 //                           object its last tracking mask and its model's Phong-shaded ray cast
 // With `ros` the same loop runs on a Baxter and a camera on the ROS graph (ros_session.h).
-// Not yet: the level set (G, L, H) as the objects' tracking mask, two frames in flight.
+// In simulation two frames are in flight: the next frame is simulated and rendered while the
+// loop works on this one (SimSession::step). Not yet: the level set (G, L, H) as the objects'
+// tracking mask, or the scene's work of one frame beside the objects' of the one before.
 #pragma once
 
 #include <filesystem>

@@ -9,7 +9,9 @@ namespace slamm {
 
 SimExploreTiming bench_sim_explore(engine::Context& context, const sim::Scene& scene, int frames) {
   if (frames < 1) throw std::invalid_argument("bench_sim_explore: frames must be at least 1");
-  SimSession session(context, scene, SimScript{}, frames + 1);
+  // Each step renders the frame after its own (SimSession::step): with frames + 2, the timed
+  // steps render `frames` frames.
+  SimSession session(context, scene, SimScript{}, frames + 2);
   const auto ignore = [](const SimRecord&) {};
   session.step(ignore);  // warm-up
   const double render0 = session.render_ms(), physics0 = session.physics_ms();

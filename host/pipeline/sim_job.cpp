@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <limits>
 #include <stdexcept>
 
@@ -156,6 +157,7 @@ struct SimSession::Impl {
         }
         break;
     }
+    see();
   }
 
   // The scene with every object where the physics has it now (for planning).
@@ -197,30 +199,82 @@ struct SimSession::Impl {
 
   bool idle() { return (explore_frames == 0 || explored) && commands.idle(); }
 
-  bool step(const std::function<void(const SimRecord&)>& sink) {
-    if (object_poses.empty()) object_poses.resize(scene.objects.size());
-    const auto r0 = std::chrono::steady_clock::now();
+  // The world as a frame shows it, and the frame.
+  struct Rendered {
     SimState state;
-    state.object_poses = robot.world().object_poses();
-    state.robot = robot.world().robot_positions();
-    state.frame_index = static_cast<std::uint32_t>(frame_index);
-    const SimFrame frame = renderer.render(state);
-    const auto r1 = std::chrono::steady_clock::now();
-    render_ms += std::chrono::duration<double, std::milli>(r1 - r0).count();
-    record_state();
-    sink(SimRecord{frame_index, robot.time(), &frame, &state.robot, &state.object_poses});
-    frame_times.push_back(robot.time());
+    SimFrame frame;
+  };
+  Rendered render_now() {
+    const auto r0 = std::chrono::steady_clock::now();
+    Rendered r;
+    r.state.object_poses = robot.world().object_poses();
+    r.state.robot = robot.world().robot_positions();
+    r.state.frame_index = static_cast<std::uint32_t>(frame_index);
+    r.frame = renderer.render(r.state);
+    render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
+    return r;
+  }
 
+  // What the session's accessors report (SimSession::idle() and the rest): the world as the
+  // frame in the sink shows it while the sink runs, and as the step left it between steps.
+  // The next frame is simulated meanwhile, so the live state is the next frame's.
+  struct Seen {
+    bool idle = false;
+    std::optional<std::string> last_plan_failure, last_execution_failure, dropped;
+    std::optional<Side> holding;
+    double render_ms_per_frame = 0;
+  };
+  void see() {
+    seen.idle = idle();
+    seen.last_plan_failure = commands.last_plan_failure();
+    seen.last_execution_failure = commands.last_execution_failure();
+    seen.dropped = commands.dropped();
+    seen.holding = commands.holding();
+    seen.render_ms_per_frame = render_ms / std::max(frame_index, 1);
+  }
+
+  // Drives the script and advances the physics by one frame; then, if the session goes on,
+  // renders the frame after. Returns whether it goes on.
+  bool advance() {
     const auto p0 = std::chrono::steady_clock::now();
     drive();
     robot.advance(sim_frame_seconds(scene));
     commands.check_finished(frame_index);
     physics_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count();
     ++frame_index;
+    bool more = false;
+    if (forced_frames) {
+      more = frame_index < *forced_frames;
+    } else {
+      settle = idle() ? settle + 1 : 0;
+      more = settle < kSettleFrames && frame_index < kMaxFrames;
+    }
+    if (more) next = render_now();
+    return more;
+  }
 
-    if (forced_frames) return frame_index < *forced_frames;
-    settle = idle() ? settle + 1 : 0;
-    return settle < kSettleFrames && frame_index < kMaxFrames;
+  // Two frames in flight: while the sink works on frame t (the pipeline's GPU and host work),
+  // a thread drives the robot, steps the physics and renders frame t + 1, which neither depends
+  // on the sink nor changes what it reads (the frame, its state, and `seen`). A command queued
+  // between two steps (manipulate, look) is driven at the second one's advance, as before; a
+  // frame rendered ahead shows the world as that advance left it, which no command changes.
+  bool step(const std::function<void(const SimRecord&)>& sink) {
+    if (object_poses.empty()) object_poses.resize(scene.objects.size());
+    if (!next) next = render_now();  // the first frame, or one after the session said it ended
+    const Rendered current = std::move(*next);
+    next.reset();
+    record_state();
+    const int index = frame_index;
+    const double time = robot.time();
+    frame_times.push_back(time);
+    see();
+    // std::async's future waits for the thread in its destructor: if the sink throws, the
+    // advance still finishes before the exception leaves (and what it threw is dropped).
+    auto ahead = std::async(std::launch::async, [this] { return advance(); });
+    sink(SimRecord{index, time, &current.frame, &current.state.robot, &current.state.object_poses});
+    const bool more = ahead.get();
+    see();
+    return more;
   }
 
   sim::Scene scene;
@@ -238,6 +292,8 @@ struct SimSession::Impl {
   std::vector<double> frame_times;
   std::vector<std::vector<nlohmann::json>> object_poses;
   std::vector<nlohmann::json> joint_frames;
+  Seen seen;
+  std::optional<Rendered> next;  // the frame the last advance rendered, for the next step
 };
 
 SimSession::SimSession(engine::Context& context, const sim::Scene& scene, const SimScript& script,
@@ -255,23 +311,25 @@ void SimSession::manipulate(const planning::ObjectEstimate& target, std::vector<
   const bool grasping = kind == Manipulation::grasp;
   impl_->commands.plan_perceived(target, std::move(obstacles), {.allow_grasp = grasping, .grasp_only = grasping, .grasp = grasp});
   impl_->settle = 0;
+  impl_->see();  // not idle now
 }
 
 void SimSession::look(double head_pan) {
   impl_->commands.head(head_pan);
   impl_->settle = 0;
+  impl_->see();
 }
 
-bool SimSession::idle() const { return impl_->idle(); }
+bool SimSession::idle() const { return impl_->seen.idle; }
 
-const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->commands.last_plan_failure(); }
+const std::optional<std::string>& SimSession::last_plan_failure() const { return impl_->seen.last_plan_failure; }
 const std::optional<std::string>& SimSession::last_execution_failure() const {
-  return impl_->commands.last_execution_failure();
+  return impl_->seen.last_execution_failure;
 }
-const std::optional<std::string>& SimSession::dropped() const { return impl_->commands.dropped(); }
-std::optional<robot::Side> SimSession::holding() const { return impl_->commands.holding(); }
+const std::optional<std::string>& SimSession::dropped() const { return impl_->seen.dropped; }
+std::optional<robot::Side> SimSession::holding() const { return impl_->seen.holding; }
 std::string SimSession::frame_source_note() const {
-  return fmt::format("render {:.0f} ms", impl_->render_ms / std::max(impl_->frame_index, 1));
+  return fmt::format("render {:.0f} ms", impl_->seen.render_ms_per_frame);
 }
 double SimSession::render_ms() const { return impl_->render_ms; }
 double SimSession::physics_ms() const { return impl_->physics_ms; }

@@ -76,8 +76,10 @@ class SimSession final : public RunSession {
   SimSession(const SimSession&) = delete;
   SimSession& operator=(const SimSession&) = delete;
 
-  // Renders the current state (frame `index`), hands it to `sink`, then drives the script and
-  // advances the physics by one frame. Returns false after the last frame.
+  // Hands the current state's frame (`index`) to `sink` while a thread drives the script,
+  // advances the physics by one frame and renders the next one. Returns false after the last
+  // frame. While the sink runs, idle(), dropped() and the rest say what they said when the
+  // frame was taken; between steps, what the step left.
   bool step(const std::function<void(const SimRecord&)>& sink) override;
 
   const sim::Scene& scene() const override;

@@ -11,10 +11,12 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "engine/context.h"
 #include "host/pipeline/sim_bench.h"
+#include "host/pipeline/sim_job.h"
 #include "robot/sim/scene_parser.h"
 #include "tests/support/cli.h"
 #include "tests/support/temp_dir.h"
@@ -134,6 +136,38 @@ TEST(SimCli, BenchReportsTheExploreFrameRate) {
   EXPECT_GT(t.fps, 0.0);
   EXPECT_GT(t.render_ms, 0.0);
   EXPECT_GT(t.physics_ms, 0.0);
+}
+
+// SimSession simulates and renders the next frame while its sink works on this one (two frames
+// in flight): inside the sink, what the session says (idle, holding, dropped) is still what
+// the sink's frame shows, i.e. what it said when the last step returned, though the world has
+// moved on meanwhile. The poke makes it change once, from busy to idle.
+TEST(SimSession, TheSinkSeesItsOwnFramesStateWhileTheNextIsSimulated) {
+  engine::Context context;
+  const TempDir dir;
+  const sim::Scene scene = sim::load_scene(write_small_camera_scene(dir));
+  SimSession session(context, scene, parse_sim_script("poke:yellow_button"));
+  ASSERT_FALSE(session.idle());  // the poke is queued
+  bool idle_between = session.idle();
+  int expected_index = 0, changes = 0;
+  for (bool more = true; more;) {
+    more = session.step([&](const SimRecord& r) {
+      EXPECT_EQ(r.index, expected_index++);
+      const bool idle = session.idle();
+      const auto holding = session.holding();
+      EXPECT_EQ(idle, idle_between) << "frame " << r.index;
+      // The physics of the next frame runs meanwhile (a few ms; the render after it).
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      EXPECT_EQ(session.idle(), idle) << "frame " << r.index;
+      EXPECT_EQ(session.holding(), holding) << "frame " << r.index;
+      EXPECT_FALSE(session.dropped().has_value()) << "frame " << r.index;
+    });
+    changes += session.idle() != idle_between ? 1 : 0;
+    idle_between = session.idle();
+  }
+  EXPECT_TRUE(idle_between);  // the poke ended, and the session after it settled
+  EXPECT_EQ(changes, 1);
+  EXPECT_GT(expected_index, 20);
 }
 
 TEST(SimCli, RejectsAnUnknownObject) {
