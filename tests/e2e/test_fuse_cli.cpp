@@ -84,6 +84,18 @@ TEST(FuseCli, RejectsANanPose) {
                         "frame-000001.pose.txt");
 }
 
+// The frame after the current one is read ahead on a thread: a frame that cannot be read is
+// still a one-line error naming it, when its turn comes, and no outputs are written.
+TEST(FuseCli, RejectsACorruptFrameLaterInTheSequence) {
+  const TempDir data, out;
+  test::write_synthetic_sequence(data.path(), 4);
+  std::ofstream(data.path() / "frame-000002.color.png") << "not a png";
+  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() + "'"),
+                        "frame-000002.color.png");
+  EXPECT_FALSE(std::filesystem::exists(out.path() / "metrics.json"));
+  EXPECT_FALSE(std::filesystem::exists(out.path() / "trajectory.txt"));
+}
+
 TEST(FuseCli, RejectsAMalformedTumList) {
   const TempDir data, out;
   std::ofstream(data.path() / "rgb.txt") << "# rgb\n1.0 rgb/1.png\n";
