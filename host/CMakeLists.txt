@@ -8,6 +8,7 @@ add_library(slamm_host STATIC
   core/circle_fit.cpp
   io/atomic_file.cpp
   io/frame_folder.cpp
+  io/frame_read_ahead.cpp
   io/gltf_writer.cpp
   io/image_io.cpp
   io/ply_writer.cpp

@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <future>
 
 #include "engine/context.h"
 #include "host/core/input_error.h"
 #include "host/core/stats.h"
 #include "host/io/atomic_file.h"
+#include "host/io/frame_read_ahead.h"
 #include "host/io/gltf_writer.h"
 #include "host/io/image_io.h"
 #include "host/io/ply_writer.h"
@@ -54,17 +54,11 @@ void run_fuse(const FuseOptions& o) {
   std::size_t failures = 0;
   const bool tty = isatty(fileno(stdout)) != 0;
   const auto start = std::chrono::steady_clock::now();
-  // Two frames in flight: frame i + 1 is read and decoded on a thread while frame i is tracked
-  // and fused (a bad frame's InputError comes out of get(), when its turn comes). The future's
-  // destructor waits for the read if the loop throws.
-  std::future<io::RgbdFrame> ahead;
-  const auto read_ahead = [&](std::size_t j) {
-    if (j < total) ahead = std::async(std::launch::async, [&dataset, j] { return dataset->load(j); });
-  };
-  read_ahead(1);
+  // Frame i + 1 is read while frame i is tracked and fused; a bad frame's InputError comes
+  // when its turn does.
+  io::FrameReadAhead reader(*dataset, 1, total);
   for (std::size_t i = 0; i < total; ++i) {
-    const auto frame = i == 0 ? first : ahead.get();
-    if (i > 0) read_ahead(i + 1);
+    const auto frame = i == 0 ? first : reader.next();
     if (o.ground_truth_poses && !frame.ground_truth) {
       throw InputError(o.dataset, fmt::format("--ground-truth-poses, but frame {} has no pose", frame.id));
     }

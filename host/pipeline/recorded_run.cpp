@@ -14,6 +14,7 @@
 #include "host/core/progress_line.h"
 #include "host/discovery/overlay.h"
 #include "host/io/atomic_file.h"
+#include "host/io/frame_read_ahead.h"
 #include "host/io/gltf_writer.h"
 #include "host/io/image_io.h"
 #include "host/io/ply_writer.h"
@@ -72,6 +73,8 @@ void run_recorded(const RecordedRunOptions& o) {
   config.volume = fit_volume(first.depth, k, initial, config.preprocess,
                              {.resolution = o.resolution, .max_depth = kSceneDepth});
   SceneSlam slam(context, k, config, initial);
+  // Frame i + 1 is read while the loops below work on frame i.
+  io::FrameReadAhead reader(*dataset, 1, static_cast<std::size_t>(n));
 
   // Explore: E and F on the first frames; K of them for discovery.
   ProgressLine progress;
@@ -85,7 +88,7 @@ void run_recorded(const RecordedRunOptions& o) {
   int tracking_failures = 0;
   for (int i = 0; i < o.explore_frames; ++i) {
     stop_if_interrupted(fmt::format("while exploring (frame {})", i));
-    const io::RgbdFrame f = i == 0 ? first : dataset->load(static_cast<std::size_t>(i));
+    const io::RgbdFrame f = i == 0 ? first : reader.next();
     const FrameReport r = slam.process_frame(f.depth, f.rgba);
     if (i > 0 && !r.tracked) ++tracking_failures;
     trajectory.push_back({f.timestamp, r.world_from_camera});
@@ -117,7 +120,7 @@ void run_recorded(const RecordedRunOptions& o) {
   for (int i = o.explore_frames; i < n; ++i) {
     stop_if_interrupted(fmt::format("while watching (frame {})", i));
     const auto t0 = Clock::now();
-    const io::RgbdFrame f = dataset->load(static_cast<std::size_t>(i));
+    const io::RgbdFrame f = reader.next();
     const FrameReport r = slam.process_frame(f.depth, f.rgba, {.fusion = Fusion::off});
     if (!r.tracked) ++tracking_failures;
     trajectory.push_back({f.timestamp, r.world_from_camera});

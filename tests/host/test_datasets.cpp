@@ -19,6 +19,7 @@
 #include "host/core/input_error.h"
 #include "host/core/pose.h"
 #include "host/io/frame_folder.h"
+#include "host/io/frame_read_ahead.h"
 #include "host/io/rgbd_dataset.h"
 #include "host/io/trajectory_io.h"
 #include "host/io/tum_dataset.h"
@@ -505,6 +506,44 @@ TEST(TrajectoryIo, ReadingValidatesLikeGroundTruth) {
   bad("1 0 0 0 0.5 0.5 0.5 0.5\n\n1 0 0 0 1 1 0 0\n", "line 3: quaternion has norm 1.41");
   expect_input_error([&] { io::read_tum_trajectory(dir.path() / "none.txt"); }, dir.path() / "none.txt", "not found");
   EXPECT_TRUE(io::read_tum_trajectory(dir.write("empty.txt", "# nothing\n")).empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading ahead
+
+TEST(FrameReadAhead, HandsOutTheRangeInOrderAsLoadReadsIt) {
+  TempDir dir;
+  write_frame_folder(dir, {0, 1, 2, 3, 4});
+  const io::FrameFolder folder(dir.path());
+  io::FrameReadAhead reader(folder, 1, 4);
+  for (std::size_t i = 1; i < 4; ++i) {
+    const io::RgbdFrame f = reader.next();
+    const io::RgbdFrame expected = folder.load(i);
+    EXPECT_EQ(f.id, expected.id);
+    EXPECT_EQ(f.timestamp, expected.timestamp);
+    EXPECT_EQ(f.depth.at(0, 0), expected.depth.at(0, 0));  // each frame's depth differs (write_frame_folder)
+    EXPECT_EQ(f.rgba.at(3, 2), expected.rgba.at(3, 2));
+  }
+  EXPECT_THROW(reader.next(), std::out_of_range);
+}
+
+TEST(FrameReadAhead, ABadFrameIsItsInputErrorWhenItsTurnComes) {
+  TempDir dir;
+  write_frame_folder(dir, {0, 1, 2});
+  dir.write("frame-000002.color.png", "not a png");
+  const io::FrameFolder folder(dir.path());
+  io::FrameReadAhead reader(folder, 0, 3);
+  EXPECT_EQ(reader.next().id, "000000");
+  EXPECT_EQ(reader.next().id, "000001");  // frame 2 is being read meanwhile
+  expect_input_error([&] { reader.next(); }, dir.path() / "frame-000002.color.png", "");
+}
+
+TEST(FrameReadAhead, GoesOutOfScopeWithAReadInFlight) {
+  TempDir dir;
+  write_frame_folder(dir, {0, 1});
+  const io::FrameFolder folder(dir.path());
+  io::FrameReadAhead reader(folder, 0, 2);
+  EXPECT_EQ(reader.next().id, "000000");
 }
 
 }  // namespace
