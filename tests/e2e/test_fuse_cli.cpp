@@ -76,24 +76,26 @@ TEST(FuseCli, RejectsAReferenceCastCoarserThanALevelThatIterates) {
   expect_fuse_of_one_frame_rejects("--icp-iterations 10,5,4 --reference-level 1", "coarser than ICP level 0");
 }
 
-TEST(FuseCli, RejectsANanPose) {
+// `slamm fuse` of a synthetic sequence of `frames` frames with `file` overwritten by `text`
+// fails with a one-line error naming that file, and writes none of its outputs.
+void expect_fuse_rejects_the_file(int frames, const std::string& file, const std::string& text) {
   const TempDir data, out;
-  test::write_synthetic_sequence(data.path(), 2);
-  std::ofstream(data.path() / "frame-000001.pose.txt") << "1 0 0 nan\n0 1 0 0\n0 0 1 0\n0 0 0 1\n";
+  test::write_synthetic_sequence(data.path(), frames);
+  std::ofstream(data.path() / file) << text;
   expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() + "'"),
-                        "frame-000001.pose.txt");
+                        file);
+  EXPECT_FALSE(std::filesystem::exists(out.path() / "metrics.json"));
+  EXPECT_FALSE(std::filesystem::exists(out.path() / "trajectory.txt"));
+}
+
+TEST(FuseCli, RejectsANanPose) {
+  expect_fuse_rejects_the_file(2, "frame-000001.pose.txt", "1 0 0 nan\n0 1 0 0\n0 0 1 0\n0 0 0 1\n");
 }
 
 // The frame after the current one is read ahead on a thread: a frame that cannot be read is
-// still a one-line error naming it, when its turn comes, and no outputs are written.
+// still a one-line error naming it, when its turn comes.
 TEST(FuseCli, RejectsACorruptFrameLaterInTheSequence) {
-  const TempDir data, out;
-  test::write_synthetic_sequence(data.path(), 4);
-  std::ofstream(data.path() / "frame-000002.color.png") << "not a png";
-  expect_one_line_error(run_slamm("fuse --dataset '" + data.path().string() + "' --out '" + out.path().string() + "'"),
-                        "frame-000002.color.png");
-  EXPECT_FALSE(std::filesystem::exists(out.path() / "metrics.json"));
-  EXPECT_FALSE(std::filesystem::exists(out.path() / "trajectory.txt"));
+  expect_fuse_rejects_the_file(4, "frame-000002.color.png", "not a png");
 }
 
 TEST(FuseCli, RejectsAMalformedTumList) {
