@@ -1,6 +1,7 @@
 // Reads a data set's frames in order, each on a thread while the caller works on the one before:
-// two frames in flight. Decoding a 640x480 colour and a 16-bit depth PNG takes tens of ms on
-// these machines, time the caller's GPU work can hide (`slamm fuse` on 7-Scenes: 5.5 -> 6.1 fps).
+// two frames in flight. Decoding a 640x480 colour and a 16-bit depth PNG takes tens of ms, time
+// the caller's GPU work can hide where the device is not the CPU. On 2 cores with lavapipe,
+// `slamm fuse` on 7-Scenes was within the machine's noise either way (session 30).
 #pragma once
 
 #include <cstddef>
