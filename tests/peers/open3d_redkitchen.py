@@ -9,7 +9,8 @@ Runs, and prints side by side with ratios:
   * Open3D legacy UniformTSDFVolume integration with the data set's ground-truth poses, at the
     same resolution and volume as slamm (ms per frame, wall clock);
   * Open3D legacy RGB-D odometry (hybrid term), frame to frame, and its ATE;
-  * slamm fuse (tracking), its ATE and per-stage GPU ms from metrics.json.
+  * slamm fuse (tracking), its ATE and per-stage GPU ms from metrics.json;
+  * slamm's whole frame as a multiple of Open3D's integration, beside issue 3's bar.
 Open3D's tensor SLAM pipeline cannot run here: the Debian CPU build lacks its bilateral
 filter ("FilterBilateral ... not implemented"), so it is not measured.
 Use Debian's /usr/bin/python3: another python3 earlier on PATH may lack open3d.
@@ -25,6 +26,12 @@ import time
 
 import numpy as np
 import open3d as o3d
+
+
+# Issue 3: a whole frame at 256^3 in at most 140 ms on the machine where Open3D's
+# UniformTSDFVolume integration took about 39 ms a frame.
+ISSUE_FRAME_MS = 140.0
+ISSUE_OPEN3D_INTEGRATE_MS = 39.0
 
 
 def load_frames(folder):
@@ -100,6 +107,14 @@ def main():
     for name, a, b, part in rows:
         print(f"{name:48} {a:10.4f} {b:10.4f} {b / a if a else float('nan'):13.2f}  {part}")
     print(f"slamm tracking failures: {slamm['tracking_failures']} of {slamm['frames'] - 1} frames")
+    # Issue 3's speed bar in this run's terms: a whole frame of at most 140 ms where Open3D's
+    # integration took about 39 ms, so at most 140/39 of Open3D's integration on whatever
+    # machine this runs (these machines swing by ~1.7x between phases; the ratio does not).
+    frame_ms = s_ms["frame_total"]["median"]
+    bar = ISSUE_FRAME_MS / ISSUE_OPEN3D_INTEGRATE_MS
+    print(f"slamm's whole frame is {frame_ms / o3d_integrate_ms:.2f} times Open3D's integration "
+          f"(the bar: {bar:.2f} times, {bar * o3d_integrate_ms:.0f} ms in this run; "
+          f"{ISSUE_FRAME_MS:.0f} ms where Open3D integrated in {ISSUE_OPEN3D_INTEGRATE_MS:.0f})")
     return 0
 
 
