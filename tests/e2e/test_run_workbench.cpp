@@ -18,7 +18,8 @@ TEST(RunWorkbench, VerifiesTheObjectsThatMoveRejectsTheMatAndReportsTheUnreachab
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   // Issue 6 asks for every model within 3 mm. The green book, a flat plain slab that E slid
   // along its own top while it turned, was at 3.7-3.9 mm (two offset copies of it) until
-  // contour alignment; with it all five are at 0.32-0.79 mm (session 13, the book 0.79).
+  // contour alignment; with it all five were at 0.32-0.79 mm (session 13, the book 0.79). At
+  // 338a919 they are at 0.35-0.89 mm but for the book at 2.94 (a tenth of it over 13 mm off; README).
   test::expect_run(out.path(),
                    {.objects = {"red_tin", "green_book", "white_mug", "purple_cube", "orange_puck"},
                     .rejected = {{"place_mat", "no motion in its footprint"}, {"far_box", "unreachable"}},
