@@ -10,7 +10,7 @@ Runs, and prints side by side with ratios:
     same resolution and volume as slamm (ms per frame, wall clock);
   * Open3D legacy RGB-D odometry (hybrid term), frame to frame, and its ATE;
   * slamm fuse (tracking), its ATE and per-stage GPU ms from metrics.json;
-  * slamm's whole frame as a multiple of Open3D's integration, beside issue 3's bar.
+  * at 256^3, slamm's whole frame as a multiple of Open3D's integration, beside issue 3's bar.
 Open3D's tensor SLAM pipeline cannot run here: the Debian CPU build lacks its bilateral
 filter ("FilterBilateral ... not implemented"), so it is not measured.
 Use Debian's /usr/bin/python3: another python3 earlier on PATH may lack open3d.
@@ -30,6 +30,7 @@ import open3d as o3d
 
 # Issue 3: a whole frame at 256^3 in at most 140 ms on the machine where Open3D's
 # UniformTSDFVolume integration took about 39 ms a frame.
+ISSUE_RESOLUTION = 256
 ISSUE_FRAME_MS = 140.0
 ISSUE_OPEN3D_INTEGRATE_MS = 39.0
 
@@ -110,11 +111,13 @@ def main():
     # Issue 3's speed bar in this run's terms: a whole frame of at most 140 ms where Open3D's
     # integration took about 39 ms, so at most 140/39 of Open3D's integration on whatever
     # machine this runs (these machines swing by ~1.7x between phases; the ratio does not).
+    # The bar is set at 256^3 only.
     frame_ms = s_ms["frame_total"]["median"]
     bar = ISSUE_FRAME_MS / ISSUE_OPEN3D_INTEGRATE_MS
-    print(f"slamm's whole frame is {frame_ms / o3d_integrate_ms:.2f} times Open3D's integration "
-          f"(the bar: {bar:.2f} times, {bar * o3d_integrate_ms:.0f} ms in this run; "
-          f"{ISSUE_FRAME_MS:.0f} ms where Open3D integrated in {ISSUE_OPEN3D_INTEGRATE_MS:.0f})")
+    if args.resolution == ISSUE_RESOLUTION:
+        print(f"slamm's whole frame is {frame_ms / o3d_integrate_ms:.2f} times Open3D's integration "
+              f"(the bar: {bar:.2f} times, {bar * o3d_integrate_ms:.0f} ms in this run; "
+              f"{ISSUE_FRAME_MS:.0f} ms where Open3D integrated in {ISSUE_OPEN3D_INTEGRATE_MS:.0f})")
     return 0
 
 
