@@ -112,9 +112,9 @@ def main():
     # integration took about 39 ms, so at most 140/39 of Open3D's integration on whatever
     # machine this runs (these machines swing by ~1.7x between phases; the ratio does not).
     # The bar is set at 256^3 only.
-    frame_ms = s_ms["frame_total"]["median"]
-    bar = ISSUE_FRAME_MS / ISSUE_OPEN3D_INTEGRATE_MS
     if args.resolution == ISSUE_RESOLUTION:
+        frame_ms = s_ms["frame_total"]["median"]
+        bar = ISSUE_FRAME_MS / ISSUE_OPEN3D_INTEGRATE_MS
         print(f"slamm's whole frame is {frame_ms / o3d_integrate_ms:.2f} times Open3D's integration "
               f"(the bar: {bar:.2f} times, {bar * o3d_integrate_ms:.0f} ms in this run; "
               f"{ISSUE_FRAME_MS:.0f} ms where Open3D integrated in {ISSUE_OPEN3D_INTEGRATE_MS:.0f})")
