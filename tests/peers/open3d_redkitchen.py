@@ -108,10 +108,8 @@ def main():
     for name, a, b, part in rows:
         print(f"{name:48} {a:10.4f} {b:10.4f} {b / a if a else float('nan'):13.2f}  {part}")
     print(f"slamm tracking failures: {slamm['tracking_failures']} of {slamm['frames'] - 1} frames")
-    # Issue 3's speed bar in this run's terms: a whole frame of at most 140 ms where Open3D's
-    # integration took about 39 ms, so at most 140/39 of Open3D's integration on whatever
-    # machine this runs (these machines swing by ~1.7x between phases; the ratio does not).
-    # The bar is set at 256^3 only.
+    # Issue 3's bar as a multiple of this run's Open3D integration: these machines swing by
+    # ~1.7x between phases, the ratio does not.
     if args.resolution == ISSUE_RESOLUTION:
         frame_ms = s_ms["frame_total"]["median"]
         bar = ISSUE_FRAME_MS / ISSUE_OPEN3D_INTEGRATE_MS
